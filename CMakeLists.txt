@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(ctrlbench VERSION 0.1.0 DESCRIPTION "Benchmark and compare feedback controllers" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(CTRLBENCH_WERROR "Treat warnings as errors" OFF)
+option(CTRLBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CTRLBENCH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CTRLBENCH_BUILD_BENCHMARKS "Build the Google Benchmark microbenchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings and sanitizers for every target of this project (not for imported ones).
+add_library(ctrlbench_options INTERFACE)
+target_compile_options(ctrlbench_options INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${CTRLBENCH_WERROR}>:-Werror>)
+if(CTRLBENCH_SANITIZE)
+  target_compile_options(ctrlbench_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(ctrlbench_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp @ONLY)
+
+# The framework: everything but the command line.
+add_library(ctrlbench_framework)
+target_include_directories(ctrlbench_framework PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_link_libraries(ctrlbench_framework
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
+  PRIVATE ctrlbench_options)
+set_target_properties(ctrlbench_framework PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_subdirectory(core)
+add_subdirectory(plants)
+add_subdirectory(references)
+add_subdirectory(controllers)
+add_subdirectory(bench)
+
+if(CTRLBENCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

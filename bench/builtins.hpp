@@ -1,0 +1,18 @@
+#pragma once
+/// @file
+/// Every built-in registry, filled.
+
+#include "plants/builtin_plants.hpp"
+#include "references/builtin_references.hpp"
+
+namespace ctrlbench {
+
+struct Registries {
+  PlantRegistry plants{"plant"};
+  ReferenceRegistry references{"reference"};
+};
+
+/// Registries holding all built-ins.
+Registries builtin_registries();
+
+}  // namespace ctrlbench

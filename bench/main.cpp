@@ -1,0 +1,102 @@
+// The ctrlbench command line.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/builtins.hpp"
+#include "bench/hysteresis_loop.hpp"
+#include "core/version.hpp"
+
+namespace {
+
+using namespace ctrlbench;
+
+template <class R>
+void list_entries(const char* title, const R& registry, bool with_params) {
+  std::cout << title << ":\n";
+  for (const auto& e : registry.entries()) {
+    std::printf("  %-18s %s  [%s]\n", e.name.c_str(), e.description.c_str(), e.origin.c_str());
+    if (with_params) std::cout << describe_params(e.specs);
+  }
+}
+
+int run_demo(const Registries& reg, const std::string& plant_name, double amplitude_v, double dt_s,
+             const std::string& csv) {
+  auto plant = reg.plants.create(plant_name, nullptr);
+  std::cerr << "demo: open-loop 1 Hz input 0.." << amplitude_v << " V into " << plant_name
+            << " at dt = " << dt_s << " s (integrator " << plant->plant().integrator() << ")\n";
+  const int decimation = std::max(1, static_cast<int>(1e-4 / dt_s));
+  const HysteresisLoop loop = measure_hysteresis_loop(*plant, amplitude_v, 1.0, dt_s, decimation);
+
+  if (csv == "-") {
+    loop.trace.write_csv(std::cout);
+  } else {
+    const std::filesystem::path path(csv);
+    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+    std::ofstream os(path);
+    if (!os) throw ConfigError("--csv: cannot write " + csv);
+    loop.trace.write_csv(os);
+    std::cout << "hysteresis loop (Figure 1): " << loop.trace.size() << " rows in " << csv << "\n";
+  }
+  std::printf("plant %s, input 0..%g V at 1 Hz, two periods, %lld steps of %g s\n", plant_name.c_str(),
+              amplitude_v, loop.trace.steps, dt_s);
+  std::printf("  output range        %.4f um\n", loop.range_m * 1e6);
+  std::printf("  loop width          %.4f um at u = %.3f V  (%.2f %% of range)\n",
+              loop.width_m * 1e6, loop.u_at_width_v, loop.width_pct);
+  std::printf("  loop closure        %.3e um (second period start vs end)\n", loop.closure_m * 1e6);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ctrlbench: benchmark and compare feedback controllers (TSM+SMDO of Li & Yang 2014, "
+               "PID, boundary-layer SMC, TSM) on shared plants and references."};
+  app.set_version_flag("--version", std::string("ctrlbench ") + ctrlbench::kVersion);
+  app.require_subcommand(0, 1);
+
+  auto* demo = app.add_subcommand("demo", "open-loop hysteresis loop of the paper's Figure 1 (the default job)");
+  std::string plant_name = "li2014";
+  double amplitude_v = 10.0;
+  double dt_s = 1e-6;
+  std::string csv = "reports/demo/hysteresis_loop.csv";
+  demo->add_option("--plant", plant_name, "plant (see `ctrlbench list plants`)")->capture_default_str();
+  demo->add_option("--amplitude-v", amplitude_v, "peak input voltage U of u = U/2 (1 - cos 2 pi t)")
+      ->capture_default_str();
+  demo->add_option("--dt", dt_s, "simulation period, s (the plant is exact at any period)")
+      ->capture_default_str();
+  demo->add_option("--csv", csv, "where to write the loop as CSV; - for stdout")->capture_default_str();
+
+  auto* list = app.add_subcommand("list", "list registered plants and references with their parameters");
+  std::string what = "all";
+  bool params = false;
+  list->add_option("what", what, "plants | references | all")
+      ->check(CLI::IsMember({"plants", "references", "all"}))
+      ->capture_default_str();
+  list->add_flag("--params", params, "show every parameter: type, default, unit, range");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+
+  try {
+    const Registries reg = builtin_registries();
+    if (*list) {
+      if (what == "plants" || what == "all") list_entries("plants", reg.plants, params);
+      if (what == "references" || what == "all") list_entries("references", reg.references, params);
+      return 0;
+    }
+    return run_demo(reg, plant_name, amplitude_v, dt_s, csv);
+  } catch (const ConfigError& e) {
+    std::cerr << "ctrlbench: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ctrlbench: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

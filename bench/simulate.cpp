@@ -1,0 +1,69 @@
+#include "bench/simulate.hpp"
+
+#include <cmath>
+
+#include "core/params.hpp"
+
+namespace ctrlbench {
+
+long long step_count(const SimConfig& c, const Reference& reference) {
+  require_in("sim.dt_s", c.dt_s, Range::positive(), "s");
+  const double duration = c.duration_s > 0 ? c.duration_s : reference.duration();
+  require_in("sim.duration_s", duration, Range::positive(), "s");
+  const double n = std::ceil(duration / c.dt_s - 1e-9);
+  require_in("sim.duration_s/sim.dt_s", n, Range::closed(1, 1e12));
+  return static_cast<long long>(n);
+}
+
+Trace simulate(SampledPlant& plant, Controller& controller, const Reference& reference,
+               const SimConfig& c) {
+  const long long n = step_count(c, reference);
+  require_in("sim.decimation", c.decimation, Range::closed(1, 1e9));
+  require_in("sim.divergence_bound_m", c.divergence_bound_m, Range::positive(), "m");
+
+  plant.reset(c.dt_s, c.seed);
+  controller.reset(plant.nominal(), c.dt_s);
+
+  Trace tr;
+  tr.decimation = c.decimation;
+  tr.probe_names = controller.probe_names();
+  const auto rows = static_cast<std::size_t>((n + c.decimation - 1) / c.decimation);
+  for (auto* v : {&tr.t, &tr.r, &tr.y, &tr.u}) v->reserve(rows);
+  tr.probes.assign(tr.probe_names.size(), {});
+  for (auto& column : tr.probes) column.reserve(rows);
+  std::vector<double> probe_values(tr.probe_names.size());
+
+  int until_record = 0;
+  long long k = 0;
+  for (; k < n; ++k) {
+    const double t = static_cast<double>(k) * c.dt_s;
+    const RefPoint ref = reference.at(t);
+    const Measurement m = plant.measure();
+    const double y_true = plant.plant().position();
+    const double u = controller.step({t, m.y, m.ydot, ref.r, ref.rdot, ref.rddot});
+    const double applied = plant.apply(u);
+    if (until_record == 0) {
+      until_record = c.decimation;
+      tr.t.push_back(t);
+      tr.r.push_back(ref.r);
+      tr.y.push_back(y_true);
+      tr.u.push_back(applied);
+      if (!probe_values.empty()) {
+        controller.probes(probe_values);
+        for (std::size_t i = 0; i < probe_values.size(); ++i) tr.probes[i].push_back(probe_values[i]);
+      }
+    }
+    --until_record;
+    const double y_next = plant.plant().position();
+    if (!plant.plant().finite() || !(std::abs(y_next) <= c.divergence_bound_m)) {
+      tr.diverged = true;
+      tr.diverged_at_s = t + c.dt_s;
+      ++k;
+      break;
+    }
+  }
+  tr.steps = k;
+  return tr;
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The sampled-data loop (design.md §2): at each period Ts the reference and the sensor are
+/// read, the controller computes u, the actuator holds it for Ts (zero-order hold) and the
+/// plant is advanced by Ts. One case, one thread; nothing is allocated inside the loop.
+
+#include <cstdint>
+
+#include "bench/trace.hpp"
+#include "controllers/controller.hpp"
+#include "plants/sampled_plant.hpp"
+#include "references/reference.hpp"
+
+namespace ctrlbench {
+
+struct SimConfig {
+  double dt_s = 1e-8;            ///< control period Ts
+  double duration_s = 0.0;       ///< ≤ 0: the reference's own duration
+  int decimation = 1;            ///< record one row every `decimation` periods
+  std::uint64_t seed = 0;        ///< seeds the sensor noise
+  double divergence_bound_m = 1.0;  ///< |y| beyond this is divergence, like a non-finite state
+};
+
+/// Runs one closed loop and returns its trace. Throws ConfigError for a bad SimConfig
+/// (before the loop starts); a diverging run is a result (Trace::diverged), not an error.
+Trace simulate(SampledPlant& plant, Controller& controller, const Reference& reference,
+               const SimConfig& config);
+
+/// The number of control periods `config` asks for with `reference`.
+long long step_count(const SimConfig& config, const Reference& reference);
+
+}  // namespace ctrlbench

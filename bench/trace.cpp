@@ -1,0 +1,30 @@
+#include "bench/trace.hpp"
+
+#include <cstdio>
+
+namespace ctrlbench {
+
+void Trace::write_csv(std::ostream& os) const {
+  os << "t_s,r_m,y_m,e_m,u_v";
+  for (const auto& name : probe_names) os << ',' << name;
+  os << '\n';
+  char buf[32];
+  auto put = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    os << buf;
+  };
+  for (std::size_t i = 0; i < size(); ++i) {
+    put(t[i]);
+    for (double v : {r[i], y[i], y[i] - r[i], u[i]}) {
+      os << ',';
+      put(v);
+    }
+    for (const auto& column : probes) {
+      os << ',';
+      put(column[i]);
+    }
+    os << '\n';
+  }
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// A run's recorded signals, decimated, sized before the loop starts.
+
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace ctrlbench {
+
+struct Trace {
+  std::vector<double> t;  ///< s
+  std::vector<double> r;  ///< reference, m
+  std::vector<double> y;  ///< true plant position, m (the sensor's reading may differ)
+  std::vector<double> u;  ///< applied input, V
+  std::vector<std::string> probe_names;
+  std::vector<std::vector<double>> probes;  ///< one column per probe name
+
+  long long steps = 0;        ///< control periods simulated
+  int decimation = 1;         ///< one recorded row every `decimation` periods
+  bool diverged = false;      ///< the state left the finite range or the bound
+  double diverged_at_s = 0.0;
+
+  std::size_t size() const noexcept { return t.size(); }
+  /// Columns t_s, r_m, y_m, e_m, u_v, then the probes; full precision.
+  void write_csv(std::ostream& os) const;
+};
+
+}  // namespace ctrlbench

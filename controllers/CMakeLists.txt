@@ -1,0 +1,1 @@
+# Header-only so far: the interface and the open-loop input.

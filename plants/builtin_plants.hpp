@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// The built-in plants: `linear2` (eq. (3)), `pea_bouc_wen` (eq. (30)–(31)) and its presets
+/// `li2014` (Table 1 read as coefficients, the default) and `li2014_literal` (read literally).
+
+#include "core/registry.hpp"
+#include "plants/sampled_plant.hpp"
+
+namespace ctrlbench {
+
+using PlantRegistry = Registry<SampledPlant>;
+
+/// Table 1 of the paper.
+namespace table1 {
+inline constexpr double xi = 1.2315e4;
+inline constexpr double wn = 1.2225e6;
+inline constexpr double k = 1.7339e-6;   ///< m/V
+inline constexpr double alpha = 0.3575;
+inline constexpr double beta = 0.0364;
+inline constexpr double gamma = 0.0272;
+}  // namespace table1
+
+void register_builtin_plants(PlantRegistry& registry);
+
+}  // namespace ctrlbench

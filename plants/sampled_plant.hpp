@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// What the loop drives: actuator stage → plant → sensor stage, one control period at a time.
+
+#include <cstdint>
+#include <memory>
+
+#include "plants/actuator.hpp"
+#include "plants/plant.hpp"
+#include "plants/sensor.hpp"
+
+namespace ctrlbench {
+
+class SampledPlant {
+ public:
+  SampledPlant(std::unique_ptr<Plant> plant, const ActuatorConfig& actuator,
+               const SensorConfig& sensor);
+
+  /// Starts a run at period `Ts` (s); `seed` seeds the sensor noise.
+  void reset(double Ts, std::uint64_t seed);
+  /// The sensor's reading at the current instant.
+  Measurement measure() noexcept { return sensor_.measure(plant_->position(), plant_->velocity()); }
+  /// Applies the command `u` (V) through the actuator for one period; returns the applied voltage.
+  double apply(double u) noexcept {
+    const double v = actuator_.apply(u);
+    plant_->advance(v);
+    return v;
+  }
+  bool saturated() const noexcept { return actuator_.saturated(); }
+
+  /// The plant's nominal model with the actuator's limits.
+  NominalModel nominal() const;
+  const Plant& plant() const noexcept { return *plant_; }
+  Plant& plant() noexcept { return *plant_; }
+
+ private:
+  std::unique_ptr<Plant> plant_;
+  Actuator actuator_;
+  Sensor sensor_;
+};
+
+}  // namespace ctrlbench

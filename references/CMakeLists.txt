@@ -1,0 +1,1 @@
+target_sources(ctrlbench_framework PRIVATE builtin_references.cpp waveforms.cpp)

@@ -1,0 +1,105 @@
+#include "references/waveforms.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/params.hpp"
+
+namespace ctrlbench {
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+}
+
+StepReference::StepReference(double amplitude, double start, double smoothing, double duration)
+    : amplitude_(amplitude), start_(start), smoothing_(smoothing), duration_(duration) {
+  require_in("step.amplitude_m", amplitude, Range::any(), "m");
+  require_in("step.start_s", start, Range::non_negative(), "s");
+  require_in("step.smoothing_s", smoothing, Range::non_negative(), "s");
+  require_in("step.duration_s", duration, Range::positive(), "s");
+}
+
+RefPoint StepReference::at(double t) const noexcept {
+  if (t < start_) return {};
+  const double tau = smoothing_ > 0 ? (t - start_) / smoothing_ : 1.0;
+  if (tau >= 1.0) return {amplitude_, 0.0, 0.0};
+  // Minimum-jerk rise 10τ³ − 15τ⁴ + 6τ⁵: ṙ and r̈ vanish at both ends.
+  const double t2 = tau * tau;
+  const double t3 = t2 * tau;
+  const double a = amplitude_;
+  const double s = smoothing_;
+  return {a * t3 * (10.0 - 15.0 * tau + 6.0 * t2), a / s * 30.0 * t2 * (1.0 - 2.0 * tau + t2),
+          a / (s * s) * 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2)};
+}
+
+SineReference::SineReference(double peak_to_peak, double frequency, double offset, double phase,
+                             double periods)
+    : half_(peak_to_peak / 2), f_(frequency), offset_(offset), phase_(phase), periods_(periods) {
+  require_in("sine.peak_to_peak_m", peak_to_peak, Range::non_negative(), "m");
+  require_in("sine.frequency_hz", frequency, Range::positive(), "Hz");
+  require_in("sine.offset_m", offset, Range::any(), "m");
+  require_in("sine.phase_rad", phase, Range::any(), "rad");
+  require_in("sine.periods", periods, Range::positive());
+}
+
+RefPoint SineReference::at(double t) const noexcept {
+  const double w = kTwoPi * f_;
+  const double th = w * t + phase_;
+  const double s = std::sin(th);
+  const double c = std::cos(th);
+  return {offset_ + half_ * s, half_ * w * c, -half_ * w * w * s};
+}
+
+StaircaseReference::StaircaseReference(double height, double dwell, int count)
+    : height_(height), dwell_(dwell), count_(count) {
+  require_in("staircase.stair_m", height, Range::any(), "m");
+  require_in("staircase.dwell_s", dwell, Range::positive(), "s");
+  require_in("staircase.count", count, Range::at_least(1));
+}
+
+RefPoint StaircaseReference::at(double t) const noexcept {
+  if (t < 0) return {};
+  const double stair = std::min(std::floor(t / dwell_) + 1.0, static_cast<double>(count_));
+  return {height_ * stair, 0.0, 0.0};
+}
+
+TriangleReference::TriangleReference(double peak_to_peak, double frequency, double offset,
+                                     double periods)
+    : pp_(peak_to_peak), f_(frequency), offset_(offset), periods_(periods) {
+  require_in("triangle.peak_to_peak_m", peak_to_peak, Range::non_negative(), "m");
+  require_in("triangle.frequency_hz", frequency, Range::positive(), "Hz");
+  require_in("triangle.offset_m", offset, Range::any(), "m");
+  require_in("triangle.periods", periods, Range::positive());
+}
+
+RefPoint TriangleReference::at(double t) const noexcept {
+  // Phase p in [0, 1): up from the offset to the peak over [0, ¼), down to the trough over
+  // [¼, ¾), back up over [¾, 1). Slope ±2·pp·f.
+  const double p = t * f_ - std::floor(t * f_);
+  const double slope = 2.0 * pp_ * f_;
+  if (p < 0.25) return {offset_ + 2.0 * pp_ * p, slope, 0.0};
+  if (p < 0.75) return {offset_ + pp_ - 2.0 * pp_ * p, -slope, 0.0};
+  return {offset_ - 2.0 * pp_ + 2.0 * pp_ * p, slope, 0.0};
+}
+
+ChirpReference::ChirpReference(double peak_to_peak, double f0, double f1, double offset,
+                               double duration)
+    : half_(peak_to_peak / 2), f0_(f0), f1_(f1), offset_(offset), duration_(duration) {
+  require_in("chirp.peak_to_peak_m", peak_to_peak, Range::non_negative(), "m");
+  require_in("chirp.f0_hz", f0, Range::non_negative(), "Hz");
+  require_in("chirp.f1_hz", f1, Range::non_negative(), "Hz");
+  require_in("chirp.offset_m", offset, Range::any(), "m");
+  require_in("chirp.duration_s", duration, Range::positive(), "s");
+}
+
+RefPoint ChirpReference::at(double t) const noexcept {
+  const double rate = (f1_ - f0_) / duration_;  // Hz/s
+  const double th = kTwoPi * (f0_ * t + 0.5 * rate * t * t);
+  const double thd = kTwoPi * (f0_ + rate * t);
+  const double thdd = kTwoPi * rate;
+  const double s = std::sin(th);
+  const double c = std::cos(th);
+  return {offset_ + half_ * s, half_ * c * thd, half_ * (c * thdd - s * thd * thd)};
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,77 @@
+#include <cmath>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bench/builtins.hpp"
+#include "bench/simulate.hpp"
+#include "controllers/open_loop.hpp"
+#include "references/waveforms.hpp"
+
+namespace ctrlbench {
+namespace {
+
+std::unique_ptr<OpenLoopInput> constant_input(double volts) {
+  return std::make_unique<OpenLoopInput>(std::make_unique<StepReference>(volts, 0.0, 0.0, 1.0));
+}
+
+TEST(Simulate, RecordsDecimatedRowsAndCountsSteps) {
+  const Registries reg = builtin_registries();
+  auto plant = reg.plants.create("li2014", nullptr);
+  auto input = constant_input(1.0);
+  const StepReference ref(1e-6, 0.0, 0.0, 1e-3);
+  SimConfig sim;
+  sim.dt_s = 1e-6;
+  sim.decimation = 7;
+  const Trace tr = simulate(*plant, *input, ref, sim);
+  EXPECT_EQ(tr.steps, 1000);
+  EXPECT_EQ(tr.size(), 143u);  // ceil(1000 / 7)
+  EXPECT_DOUBLE_EQ(tr.t[1], 7e-6);
+  EXPECT_DOUBLE_EQ(tr.u[5], 1.0);
+  EXPECT_FALSE(tr.diverged);
+  std::ostringstream csv;
+  tr.write_csv(csv);
+  EXPECT_THAT(csv.str(), ::testing::StartsWith("t_s,r_m,y_m,e_m,u_v\n0,"));
+}
+
+TEST(Simulate, ADivergingRunIsAResultNotAnError) {
+  const Registries reg = builtin_registries();
+  auto plant = reg.plants.create("linear2", nullptr);
+  auto input = constant_input(1e12);  // drives |y| far beyond the 1 m bound
+  const StepReference ref(0.0, 0.0, 0.0, 1e-2);
+  SimConfig sim;
+  sim.dt_s = 1e-5;
+  const Trace tr = simulate(*plant, *input, ref, sim);
+  EXPECT_TRUE(tr.diverged);
+  EXPECT_LT(tr.steps, 1000);
+  EXPECT_GT(tr.diverged_at_s, 0.0);
+}
+
+TEST(Simulate, BadConfigurationFailsBeforeTheLoop) {
+  const Registries reg = builtin_registries();
+  auto plant = reg.plants.create("li2014", nullptr);
+  auto input = constant_input(1.0);
+  const StepReference ref(1e-6, 0.0, 0.0, 1e-3);
+  SimConfig sim;
+  sim.dt_s = -1e-8;
+  EXPECT_THROW(simulate(*plant, *input, ref, sim), ConfigError);
+  sim.dt_s = 1e-6;
+  sim.decimation = 0;
+  EXPECT_THROW(simulate(*plant, *input, ref, sim), ConfigError);
+}
+
+TEST(Simulate, DurationDefaultsToTheReferences) {
+  const Registries reg = builtin_registries();
+  auto plant = reg.plants.create("li2014", nullptr);
+  auto input = constant_input(0.0);
+  auto ref = reg.references.create("sine_50hz", nullptr);
+  SimConfig sim;
+  sim.dt_s = 1e-5;
+  EXPECT_EQ(step_count(sim, *ref), 4000);  // two periods of 20 ms
+  sim.duration_s = 1e-3;
+  EXPECT_EQ(step_count(sim, *ref), 100);
+}
+
+}  // namespace
+}  // namespace ctrlbench

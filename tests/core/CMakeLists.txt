@@ -1,0 +1,1 @@
+ctrlbench_test(core_tests params_test.cpp)

@@ -1,0 +1,100 @@
+#include <cmath>
+#include <limits>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/params.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+const ParamSpecs& specs() {
+  static const ParamSpecs s = {
+      ParamSpec::number("lambda", 0.85, "", Range::open(0.5, 1.0), "TSM exponent"),
+      ParamSpec::number("tau", 0.01, "s", Range::positive(), "filter time constant"),
+      ParamSpec::integer("count", 3, Range::closed(1, 10), "a count"),
+      ParamSpec::boolean("feedforward", false, "use feedforward"),
+      ParamSpec::choice("variant", "consistent", {"consistent", "as_printed"}, "reading"),
+  };
+  return s;
+}
+
+std::string error_of(const nlohmann::json& given) {
+  try {
+    validate_params(specs(), given, "tsm");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Params, DefaultsFillEveryDeclaredName) {
+  const ParamValues v = validate_params(specs(), nullptr, "tsm");
+  EXPECT_DOUBLE_EQ(v.number("lambda"), 0.85);
+  EXPECT_EQ(v.integer("count"), 3);
+  EXPECT_FALSE(v.flag("feedforward"));
+  EXPECT_EQ(v.choice("variant"), "consistent");
+  EXPECT_FALSE(v.given("tau"));
+  EXPECT_EQ(v.to_json().size(), specs().size());
+}
+
+TEST(Params, GivenValuesOverrideDefaults) {
+  const ParamValues v = validate_params(
+      specs(), {{"lambda", 0.7}, {"count", 5}, {"feedforward", true}, {"variant", "as_printed"}}, "tsm");
+  EXPECT_DOUBLE_EQ(v.number("lambda"), 0.7);
+  EXPECT_EQ(v.integer("count"), 5);
+  EXPECT_TRUE(v.flag("feedforward"));
+  EXPECT_EQ(v.choice("variant"), "as_printed");
+  EXPECT_TRUE(v.given("lambda"));
+}
+
+TEST(Params, OutOfRangeNamesFieldValueAndRange) {
+  EXPECT_THAT(error_of({{"lambda", 1.2}}),
+              AllOf(HasSubstr("tsm.lambda"), HasSubstr("1.2"), HasSubstr("(0.5, 1)")));
+  EXPECT_THAT(error_of({{"tau", -0.01}}),
+              AllOf(HasSubstr("tsm.tau"), HasSubstr("-0.01"), HasSubstr("(0, inf)"), HasSubstr(" s")));
+  EXPECT_THAT(error_of({{"count", 11}}), AllOf(HasSubstr("tsm.count"), HasSubstr("[1, 10]")));
+}
+
+TEST(Params, OpenBoundIsExcluded) {
+  EXPECT_THAT(error_of({{"lambda", 0.5}}), HasSubstr("outside"));
+  EXPECT_THAT(error_of({{"lambda", 1.0}}), HasSubstr("outside"));
+}
+
+TEST(Params, NanIsRejected) {
+  EXPECT_THAT(error_of({{"tau", std::nan("")}}), AllOf(HasSubstr("tsm.tau"), HasSubstr("nan")));
+}
+
+TEST(Params, UnknownKeyListsKnownOnes) {
+  EXPECT_THAT(error_of({{"lamda", 0.8}}),
+              AllOf(HasSubstr("unknown parameter 'lamda'"), HasSubstr("lambda, tau, count")));
+}
+
+TEST(Params, WrongTypesAreNamed) {
+  EXPECT_THAT(error_of({{"tau", "fast"}}),
+              AllOf(HasSubstr("tsm.tau"), HasSubstr("expected a number in s"), HasSubstr("\"fast\"")));
+  EXPECT_THAT(error_of({{"count", 2.5}}), HasSubstr("expected an integer"));
+  EXPECT_THAT(error_of({{"feedforward", 1}}), HasSubstr("expected a boolean"));
+  EXPECT_THAT(error_of({{"variant", "typo"}}),
+              AllOf(HasSubstr("\"typo\""), HasSubstr("consistent|as_printed")));
+  EXPECT_THAT(error_of(nlohmann::json::array()), HasSubstr("must be a JSON object"));
+}
+
+TEST(Params, RequireInNamesTheBound) {
+  try {
+    require_in("plant.Ts", -1e-8, Range::positive(), "s");
+    FAIL() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "plant.Ts = -1e-08 is outside the allowed range (0, inf) s");
+  }
+  EXPECT_NO_THROW(require_in("x", 0.0, Range::non_negative()));
+  EXPECT_THROW(require_in("x", std::numeric_limits<double>::infinity(), Range::any()), ConfigError);
+}
+
+}  // namespace
+}  // namespace ctrlbench

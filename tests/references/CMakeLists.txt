@@ -1,0 +1,1 @@
+ctrlbench_test(references_tests references_test.cpp)
