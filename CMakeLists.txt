@@ -21,7 +21,8 @@ find_package(CLI11 REQUIRED)
 
 # Warnings and sanitizers for every target of this project (not for imported ones).
 add_library(ctrlbench_options INTERFACE)
-target_compile_options(ctrlbench_options INTERFACE -Wall -Wextra -Wpedantic
+# -fno-math-errno: nothing reads errno, and it lets sqrt inline without a library fallback.
+target_compile_options(ctrlbench_options INTERFACE -Wall -Wextra -Wpedantic -fno-math-errno
                        $<$<BOOL:${CTRLBENCH_WERROR}>:-Werror>)
 if(CTRLBENCH_SANITIZE)
   target_compile_options(ctrlbench_options INTERFACE -fsanitize=address,undefined

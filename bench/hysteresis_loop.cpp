@@ -50,27 +50,30 @@ std::pair<double, double> loop_width(const std::vector<double>& u, const std::ve
 }
 
 HysteresisLoop measure_hysteresis_loop(SampledPlant& plant, double amplitude_v, double frequency_hz,
-                                       double dt_s, int decimation) {
+                                       double dt_s, int decimation, int periods) {
   require_in("demo.amplitude_v", amplitude_v, Range::positive(), "V");
   require_in("demo.frequency_hz", frequency_hz, Range::positive(), "Hz");
+  require_in("demo.periods", periods, Range::closed(2, 1000));
   // (U/2)(1 − cos ωt) = U/2 + (U/2)·sin(ωt − π/2): starts at 0 V with zero slope.
   OpenLoopInput input(std::make_unique<SineReference>(amplitude_v, frequency_hz, amplitude_v / 2,
-                                                      -std::numbers::pi / 2, 2.0));
+                                                      -std::numbers::pi / 2, periods));
   SimConfig sim;
   sim.dt_s = dt_s;
   sim.decimation = decimation;
-  SineReference zero(0.0, frequency_hz, 0.0, 0.0, 2.0);  // the loop has no position reference
+  SineReference zero(0.0, frequency_hz, 0.0, 0.0, periods);  // the loop has no position reference
   HysteresisLoop out;
   out.trace = simulate(plant, input, zero, sim);
   const Trace& tr = out.trace;
-  const std::size_t half = tr.size() / 2;
-  const auto [width, at] = loop_width(tr.u, tr.y, half, tr.size(), 400);
-  const auto [lo, hi] = std::minmax_element(tr.y.begin() + static_cast<long>(half), tr.y.end());
+  const std::size_t per_period = tr.size() / static_cast<std::size_t>(periods);
+  const std::size_t last = tr.size() - per_period;
+  const auto [width, at] = loop_width(tr.u, tr.y, last, tr.size(), 400);
+  const auto [lo, hi] = std::minmax_element(tr.y.begin() + static_cast<long>(last), tr.y.end());
   out.width_m = width;
   out.u_at_width_v = at;
   out.range_m = *hi - *lo;
   out.width_pct = out.range_m > 0 ? 100.0 * width / out.range_m : 0.0;
-  out.closure_m = std::abs(tr.y.back() - tr.y[half - 1]);
+  out.closure_m = std::abs(tr.y.back() - tr.y[last - 1]);
+  out.last_period_begin = last;
   return out;
 }
 

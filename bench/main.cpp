@@ -15,12 +15,21 @@ namespace {
 using namespace ctrlbench;
 
 template <class R>
-void list_entries(const char* title, const R& registry, bool with_params) {
+void list_entries(const char* title, const R& registry) {
   std::cout << title << ":\n";
   for (const auto& e : registry.entries()) {
     std::printf("  %-18s %s  [%s]\n", e.name.c_str(), e.description.c_str(), e.origin.c_str());
-    if (with_params) std::cout << describe_params(e.specs);
   }
+}
+
+// Prints the parameters of `name`, looked up in every registry; false if none has it.
+template <class R>
+bool print_params(const char* kind, const R& registry, const std::string& name) {
+  const auto* e = registry.find(name);
+  if (!e) return false;
+  std::cout << kind << " " << e->name << ": " << e->description << "  [" << e->origin << "]\n"
+            << describe_params(e->specs);
+  return true;
 }
 
 int run_demo(const Registries& reg, const std::string& plant_name, double amplitude_v, double dt_s,
@@ -32,21 +41,24 @@ int run_demo(const Registries& reg, const std::string& plant_name, double amplit
   const HysteresisLoop loop = measure_hysteresis_loop(*plant, amplitude_v, 1.0, dt_s, decimation);
 
   if (csv == "-") {
-    loop.trace.write_csv(std::cout);
+    loop.trace.write_csv(std::cout, loop.last_period_begin);
   } else {
     const std::filesystem::path path(csv);
     if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
     std::ofstream os(path);
     if (!os) throw ConfigError("--csv: cannot write " + csv);
-    loop.trace.write_csv(os);
-    std::cout << "hysteresis loop (Figure 1): " << loop.trace.size() << " rows in " << csv << "\n";
+    loop.trace.write_csv(os, loop.last_period_begin);
+    std::cout << "hysteresis loop (Figure 1), last period: "
+              << loop.trace.size() - loop.last_period_begin << " rows in " << csv << "\n";
   }
-  std::printf("plant %s, input 0..%g V at 1 Hz, two periods, %lld steps of %g s\n", plant_name.c_str(),
+  std::printf("plant %s, input 0..%g V at 1 Hz, 40 periods (loop of the last), %lld steps of %g s\n",
+              plant_name.c_str(),
               amplitude_v, loop.trace.steps, dt_s);
   std::printf("  output range        %.4f um\n", loop.range_m * 1e6);
   std::printf("  loop width          %.4f um at u = %.3f V  (%.2f %% of range)\n",
               loop.width_m * 1e6, loop.u_at_width_v, loop.width_pct);
-  std::printf("  loop closure        %.3e um (second period start vs end)\n", loop.closure_m * 1e6);
+  std::printf("  loop closure        %.3e um (end of the last period vs a period before)\n",
+              loop.closure_m * 1e6);
   return 0;
 }
 
@@ -68,15 +80,18 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   demo->add_option("--dt", dt_s, "simulation period, s (the plant is exact at any period)")
       ->capture_default_str();
-  demo->add_option("--csv", csv, "where to write the loop as CSV; - for stdout")->capture_default_str();
-
-  auto* list = app.add_subcommand("list", "list registered plants and references with their parameters");
-  std::string what = "all";
-  bool params = false;
-  list->add_option("what", what, "plants | references | all")
-      ->check(CLI::IsMember({"plants", "references", "all"}))
+  demo->add_option("--csv", csv, "where to write the last period's loop as CSV (u_v is the input, y_m the output); - for stdout")
       ->capture_default_str();
-  list->add_flag("--params", params, "show every parameter: type, default, unit, range");
+
+  auto* list = app.add_subcommand("list", "list registered controllers, plants and references");
+  std::string what = "all";
+  std::string params_of;
+  list->add_option("what", what, "controllers | plants | references | all")
+      ->check(CLI::IsMember({"controllers", "plants", "references", "all"}))
+      ->capture_default_str();
+  list->add_option("--params", params_of,
+                   "show the parameters of one controller, plant or reference: name, type, default, "
+                   "unit, allowed range, description");
 
   try {
     app.parse(argc, argv);
@@ -87,8 +102,24 @@ int main(int argc, char** argv) {
   try {
     const Registries reg = builtin_registries();
     if (*list) {
-      if (what == "plants" || what == "all") list_entries("plants", reg.plants, params);
-      if (what == "references" || what == "all") list_entries("references", reg.references, params);
+      if (!params_of.empty()) {
+        if (print_params("controller", reg.controllers, params_of) ||
+            print_params("plant", reg.plants, params_of) ||
+            print_params("reference", reg.references, params_of)) {
+          return 0;
+        }
+        std::string known;
+        auto add = [&known](const auto& registry) {
+          for (const auto& e : registry.entries()) known += (known.empty() ? "" : ", ") + e.name;
+        };
+        add(reg.controllers);
+        add(reg.plants);
+        add(reg.references);
+        throw ConfigError("--params: no controller, plant or reference named '" + params_of + "'; known: " + known);
+      }
+      if (what == "controllers" || what == "all") list_entries("controllers", reg.controllers);
+      if (what == "plants" || what == "all") list_entries("plants", reg.plants);
+      if (what == "references" || what == "all") list_entries("references", reg.references);
       return 0;
     }
     return run_demo(reg, plant_name, amplitude_v, dt_s, csv);

@@ -35,11 +35,11 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
 
   int until_record = 0;
   long long k = 0;
+  double y_true = plant.plant().position();
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * c.dt_s;
     const RefPoint ref = reference.at(t);
     const Measurement m = plant.measure();
-    const double y_true = plant.plant().position();
     const double u = controller.step({t, m.y, m.ydot, ref.r, ref.rdot, ref.rddot});
     const double applied = plant.apply(u);
     if (until_record == 0) {
@@ -54,8 +54,10 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
       }
     }
     --until_record;
-    const double y_next = plant.plant().position();
-    if (!plant.plant().finite() || !(std::abs(y_next) <= c.divergence_bound_m)) {
+    // A non-finite state reaches the position within a step (Φ couples every state to it),
+    // and the comparison is false for NaN: one test covers both.
+    y_true = plant.plant().position();
+    if (!(std::abs(y_true) <= c.divergence_bound_m)) {
       tr.diverged = true;
       tr.diverged_at_s = t + c.dt_s;
       ++k;

@@ -1,10 +1,11 @@
 #include "bench/trace.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace ctrlbench {
 
-void Trace::write_csv(std::ostream& os) const {
+void Trace::write_csv(std::ostream& os, std::size_t begin, std::size_t end) const {
   os << "t_s,r_m,y_m,e_m,u_v";
   for (const auto& name : probe_names) os << ',' << name;
   os << '\n';
@@ -13,7 +14,7 @@ void Trace::write_csv(std::ostream& os) const {
     std::snprintf(buf, sizeof buf, "%.17g", v);
     os << buf;
   };
-  for (std::size_t i = 0; i < size(); ++i) {
+  for (std::size_t i = begin; i < std::min(end, size()); ++i) {
     put(t[i]);
     for (double v : {r[i], y[i], y[i] - r[i], u[i]}) {
       os << ',';

@@ -3,6 +3,7 @@
 /// A run's recorded signals, decimated, sized before the loop starts.
 
 #include <cstddef>
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -23,8 +24,8 @@ struct Trace {
   double diverged_at_s = 0.0;
 
   std::size_t size() const noexcept { return t.size(); }
-  /// Columns t_s, r_m, y_m, e_m, u_v, then the probes; full precision.
-  void write_csv(std::ostream& os) const;
+  /// Columns t_s, r_m, y_m, e_m, u_v, then the probes; full precision. Rows [begin, end).
+  void write_csv(std::ostream& os, std::size_t begin = 0, std::size_t end = SIZE_MAX) const;
 };
 
 }  // namespace ctrlbench

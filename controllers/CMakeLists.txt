@@ -1,1 +1,1 @@
-# Header-only so far: the interface and the open-loop input.
+target_sources(ctrlbench_framework PRIVATE bl_smc.cpp builtin_controllers.cpp pid.cpp tsm_smdo.cpp)

@@ -14,9 +14,13 @@ namespace {
 // (1 − e^(−x))/x for x ≥ 0: the exact gain of dh/dq = a − c·h over q, divided by q.
 // A ZOH input at a short period moves by small increments (x ≈ 1e-5 in closed loop at
 // 10 ns), where the series 1 − x/2 + x²/6 − x³/24 + x⁴/120 is exact to rounding
-// (remainder ≤ x⁵/720 < 2e-18 below 1e-3) and costs a few multiplies instead of an expm1.
+// (remainder ≤ x⁵/720 < 2e-18 below 1e-3) and costs four multiply-adds instead of an
+// expm1 and a division. It sits on the loop's critical path (u → h → x → y → u).
 double one_minus_exp_ratio(double x) noexcept {
-  if (x < 1e-3) return 1.0 - x / 2 * (1.0 - x / 3 * (1.0 - x / 4 * (1.0 - x / 5)));
+  if (x < 1e-3) {
+    constexpr double c2 = -1.0 / 2, c3 = 1.0 / 6, c4 = -1.0 / 24, c5 = 1.0 / 120;
+    return 1.0 + x * (c2 + x * (c3 + x * (c4 + x * c5)));
+  }
   return -std::expm1(-x) / x;
 }
 // log(1 + x)/x, continuous at 0.

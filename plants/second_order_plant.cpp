@@ -115,6 +115,7 @@ void SecondOrderPlant::reset(double Ts) {
   ua_ = 0.0;
   k_ = 0;
   const Disturbance& d = cfg_.disturbance;
+  disturbed_ = d.constant != 0.0 || d.step != 0.0 || d.sine != 0.0;
   if (resolved_ == "exact") {
     const ZohDiscretization z = discretize_zoh(cfg_.a1, cfg_.a0, Ts);
     phi_ = z.phi;
@@ -164,9 +165,14 @@ void SecondOrderPlant::advance(double u) noexcept {
 void SecondOrderPlant::advance_exact(double u) noexcept {
   if (bw_) h_ = bw_->jump(h_, u - ua_);
   ua_ = u;
+  const double w = cfg_.b * u - cfg_.h_gain * h_;
+  if (!disturbed_) {
+    x_ = phi_ * x_ + gamma_ * w;
+    ++k_;
+    return;
+  }
   const Disturbance& d = cfg_.disturbance;
-  const double w = cfg_.b * u - cfg_.h_gain * h_ + d.constant + (k_ >= step_full_from_ ? d.step : 0.0);
-  Eigen::Vector2d next = phi_ * x_ + gamma_ * w;
+  Eigen::Vector2d next = phi_ * x_ + gamma_ * (w + d.constant + (k_ >= step_full_from_ ? d.step : 0.0));
   if (k_ == step_partial_at_) next += step_partial_;
   if (d.sine != 0.0) {
     const double theta = 2 * std::numbers::pi * d.sine_hz * static_cast<double>(k_) * Ts_ + d.sine_phase;

@@ -73,6 +73,7 @@ class SecondOrderPlant final : public Plant {
   Eigen::Vector2d step_partial_;   // Γ over the part of the period after the step instant
   long long step_full_from_ = 0;  // first period with the step on from its start
   long long step_partial_at_ = -1;
+  bool disturbed_ = false;  // any disturbance term: off the hot path's fast branch
 
   // state
   Eigen::Vector2d x_ = Eigen::Vector2d::Zero();

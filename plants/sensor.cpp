@@ -11,6 +11,8 @@ Sensor::Sensor(const SensorConfig& c) : c_(c) {
   require_in("plant.delay_samples", c.delay_samples, Range::non_negative());
   require_in("plant.velocity_filter_hz", c.velocity_filter_hz, Range::positive(), "Hz");
   require_in("plant.levant_lipschitz_m_s2", c.levant_lipschitz, Range::positive(), "m/s^2");
+  ideal_ = c.noise_std_m == 0 && c.quantum_m == 0 && c.delay_samples == 0 &&
+           c.velocity == VelocitySource::exact;
 }
 
 void Sensor::reset(double Ts, std::uint64_t seed) {
@@ -26,10 +28,10 @@ void Sensor::reset(double Ts, std::uint64_t seed) {
   filter_gain_ = -std::expm1(-2.0 * std::numbers::pi * c_.velocity_filter_hz * Ts);
 }
 
-Measurement Sensor::measure(double x, double xdot) noexcept {
+Measurement Sensor::measure_real(double x, double xdot) noexcept {
   // The delay line holds the last delay_samples + 1 true readings; the oldest is read out.
   line_[head_] = {x, xdot};
-  head_ = (head_ + 1) % line_.size();
+  if (++head_ == line_.size()) head_ = 0;
   const Measurement truth = line_[head_];
 
   double y = truth.y;

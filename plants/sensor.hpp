@@ -39,11 +39,17 @@ class Sensor {
   /// Sizes the delay line and seeds the noise: the same seed gives the same samples.
   void reset(double Ts, std::uint64_t seed);
   /// One reading of the true position `x` and velocity `xdot`. No allocation.
-  Measurement measure(double x, double xdot) noexcept;
+  Measurement measure(double x, double xdot) noexcept {
+    if (ideal_) return {x, xdot};  // the paper's sensor: the hot loop's common case
+    return measure_real(x, xdot);
+  }
   const SensorConfig& config() const noexcept { return c_; }
 
  private:
+  Measurement measure_real(double x, double xdot) noexcept;
+
   SensorConfig c_;
+  bool ideal_ = true;
   double Ts_ = 0.0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};

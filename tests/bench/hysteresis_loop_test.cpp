@@ -18,15 +18,16 @@ TEST(HysteresisLoop, WidthOfAKnownLoop) {
   EXPECT_GT(at, 0.0);
 }
 
-TEST(HysteresisLoop, Li2014HasAnOpenLoopThatNearlyCloses) {
+TEST(HysteresisLoop, Li2014LoopIsTenToFifteenPercentWideAndCloses) {
   const Registries reg = builtin_registries();
   auto plant = reg.plants.create("li2014", nullptr);
   const HysteresisLoop loop = measure_hysteresis_loop(*plant, 10.0, 1.0, 1e-5, 10);
-  EXPECT_GT(loop.width_pct, 1.0);
-  EXPECT_LT(loop.width_pct, 60.0);
+  // The paper's introduction: hysteresis causes 10–15 % open-loop error in a PEA's range.
+  EXPECT_GT(loop.width_pct, 10.0);
+  EXPECT_LT(loop.width_pct, 15.0);
   // The output stays below the linear part's k·U: hysteresis takes away, eq. (30).
   EXPECT_LT(loop.range_m, 1.7339e-6 * 10.0);
-  EXPECT_LT(loop.closure_m, loop.width_m);
+  EXPECT_LT(loop.closure_m, 1e-2 * loop.width_m);
 }
 
 }  // namespace

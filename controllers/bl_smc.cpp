@@ -1,0 +1,38 @@
+#include "controllers/bl_smc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/params.hpp"
+
+namespace ctrlbench {
+
+BlSmc::BlSmc(const BlSmcParams& p) : p_(p) {
+  require_in("bl_smc.c", p.c, Range::positive(), "1/s");
+  require_in("bl_smc.k", p.k, Range::positive(), "m/s^2");
+  require_in("bl_smc.phi", p.phi, Range::positive(), "m/s");
+}
+
+void BlSmc::reset(const NominalModel& m, double Ts) {
+  require_in("bl_smc.Ts", Ts, Range::positive(), "s");
+  require_in("bl_smc.model.b", std::abs(m.b), Range::positive(), "m/(V s^2)");
+  a1_ = m.a1;
+  a0_ = m.a0;
+  b_inv_ = 1.0 / m.b;
+  inv_phi_ = 1.0 / p_.phi;
+  u_min_ = m.u_min;
+  u_max_ = m.u_max;
+  s_ = 0.0;
+}
+
+double BlSmc::step(const Sample& x) noexcept {
+  const double e0 = x.y - x.r;
+  const double e0dot = x.ydot - x.rdot;
+  const double s = e0dot + p_.c * e0;
+  const double sat = std::clamp(s * inv_phi_, -1.0, 1.0);
+  s_ = s;
+  const double u = (a1_ * x.ydot + a0_ * x.y + x.rddot - p_.c * e0dot - p_.k * sat) * b_inv_;
+  return std::clamp(u, u_min_, u_max_);
+}
+
+}  // namespace ctrlbench

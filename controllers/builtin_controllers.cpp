@@ -1,0 +1,85 @@
+#include "controllers/builtin_controllers.hpp"
+
+#include "controllers/bl_smc.hpp"
+#include "controllers/pid.hpp"
+#include "controllers/tsm_smdo.hpp"
+
+namespace ctrlbench {
+namespace {
+
+// Table 2's values are the defaults of tsm_smdo and tsm.
+ParamSpecs tsm_specs(bool observer) {
+  const TsmSmdoParams d;
+  ParamSpecs s = {
+      ParamSpec::number("mu", d.mu, "", Range::positive(), "mu of the TSM surface, eq. (10)"),
+      ParamSpec::number("lambda", d.lambda, "", Range::open(0.5, 1.0), "lambda of the TSM surface, eq. (10)"),
+      ParamSpec::number("rho", d.rho, "", Range::open(0.0, 1.0), "rho of the reaching law, eq. (11)"),
+      ParamSpec::number("k0", d.k0, "1/s", Range::positive(), "integral gain k0 of eq. (9)"),
+      ParamSpec::number("k1", d.k1, "1/s", Range::positive(), "linear reaching gain k1, eq. (11)"),
+      ParamSpec::number("k2", d.k2, "", Range::positive(), "power reaching gain k2, eq. (11)"),
+      ParamSpec::number("delta", d.delta, "m", Range::positive(),
+                        "singularity guard Delta of eq. (14) (not given in the paper)"),
+      ParamSpec::choice("variant", "consistent", {"consistent", "as_printed"},
+                        "consistent: e = e0 + k0*int(e0) with the k0 term in s-dot; "
+                        "as_printed: eq. (9) and (12) as printed"),
+  };
+  if (observer) {
+    s.push_back(ParamSpec::number("tau", d.tau, "s", Range::positive(),
+                                  "time constant of the SMDO low-pass, eq. (20)"));
+    s.push_back(ParamSpec::number("d_eps", d.d_eps, "m/s^2", Range::positive(),
+                                  "D + epsilon, switching gain of the SMDO, eq. (17)"));
+  }
+  return s;
+}
+
+std::unique_ptr<Controller> make_tsm(const ParamValues& p, bool observer) {
+  TsmSmdoParams t;
+  t.mu = p.number("mu");
+  t.lambda = p.number("lambda");
+  t.rho = p.number("rho");
+  t.k0 = p.number("k0");
+  t.k1 = p.number("k1");
+  t.k2 = p.number("k2");
+  t.delta = p.number("delta");
+  t.as_printed = p.choice("variant") == "as_printed";
+  t.observer = observer;
+  if (observer) {
+    t.tau = p.number("tau");
+    t.d_eps = p.number("d_eps");
+  }
+  return std::make_unique<TsmSmdo>(t);
+}
+
+}  // namespace
+
+void register_builtin_controllers(ControllerRegistry& registry) {
+  registry.add({"tsm_smdo", "terminal sliding mode + sliding mode disturbance observer (Li & Yang 2014)",
+                tsm_specs(true), [](const ParamValues& p) { return make_tsm(p, true); }});
+  registry.add({"tsm", "terminal sliding mode without observer (F_hat = 0)", tsm_specs(false),
+                [](const ParamValues& p) { return make_tsm(p, false); }});
+
+  const BlSmcParams bl;
+  registry.add({"bl_smc", "boundary-layer sliding mode control with equivalent control",
+                {ParamSpec::number("c", bl.c, "1/s", Range::positive(), "sliding surface s = e0dot + c*e0"),
+                 ParamSpec::number("k", bl.k, "m/s^2", Range::positive(), "switching gain K"),
+                 ParamSpec::number("phi", bl.phi, "m/s", Range::positive(), "boundary-layer width")},
+                [](const ParamValues& p) {
+                  return std::make_unique<BlSmc>(BlSmcParams{p.number("c"), p.number("k"), p.number("phi")});
+                }});
+
+  const PidParams pid;
+  registry.add({"pid", "parallel PID, filtered derivative, anti-windup, optional feedforward",
+                {ParamSpec::number("kp", pid.kp, "V/m", Range::non_negative(), "proportional gain"),
+                 ParamSpec::number("ki", pid.ki, "V/(m s)", Range::non_negative(), "integral gain"),
+                 ParamSpec::number("kd", pid.kd, "V s/m", Range::non_negative(), "derivative gain"),
+                 ParamSpec::number("derivative_filter_hz", pid.derivative_filter_hz, "Hz", Range::positive(),
+                                   "cut-off of the derivative's first-order filter"),
+                 ParamSpec::boolean("feedforward", pid.feedforward,
+                                    "add the nominal model's inverse (r'' + a1 r' + a0 r)/b")},
+                [](const ParamValues& p) {
+                  return std::make_unique<Pid>(PidParams{p.number("kp"), p.number("ki"), p.number("kd"),
+                                                         p.number("derivative_filter_hz"), p.flag("feedforward")});
+                }});
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,51 @@
+#pragma once
+/// @file
+/// Parallel PID on e = r − y: u = Kp·e + Ki·∫e + D + u_ff, with
+///  - the integral by backward Euler, I[k] = I[k−1] + Ki·Ts·e[k];
+///  - the derivative through a first-order filter Kd·s/(Tf·s + 1), Tf = 1/(2π·f_c), by
+///    backward Euler: D[k] = (Tf·D[k−1] + Kd·(e[k] − e[k−1]))/(Tf + Ts), with e[−1] = e[0]
+///    (no derivative kick at the first sample);
+///  - anti-windup by conditional integration: the integral is frozen while the output is at
+///    an actuator limit of the nominal model and e pushes it further;
+///  - optional feedforward, the nominal model's inverse u_ff = (r̈ + a1·ṙ + a0·r)/b.
+/// Discrete transfer function without limits: C(z) = Kp + Ki·Ts/(1 − z⁻¹)
+/// + Kd·(1 − z⁻¹)/((Tf + Ts) − Tf·z⁻¹).
+
+#include "controllers/controller.hpp"
+
+namespace ctrlbench {
+
+/// Defaults for li2014 by pole placement: with the plant b/(s² + a1·s + a0), the loop's
+/// characteristic polynomial s³ + (a1 + b·Kd)·s² + (a0 + b·Kp)·s + b·Ki is set to (s + ω)³,
+/// ω = 5e4 rad/s, the ω at which a 1 µm step settles into 1 % in the same ≈ 0.18 ms as
+/// TSM+SMDO. (The PID's zeros then give ≈ 24 % overshoot; cancelling the plant's poles
+/// instead gives none, but leaves the hysteresis to decay at the slow pole, −100 1/s, and the
+/// loop does not settle within 5 ms.)
+struct PidParams {
+  double kp = 3.5377e9;          ///< V/m, (3ω² − a0)/b
+  double ki = 5.8971e13;         ///< V/(m·s), ω³/b
+  double kd = 6.4955e4;          ///< V·s/m, (3ω − a1)/b
+  double derivative_filter_hz = 1e6;
+  bool feedforward = false;
+};
+
+class Pid final : public Controller {
+ public:
+  explicit Pid(const PidParams& p);
+  void reset(const NominalModel& model, double Ts) override;
+  double step(const Sample& s) noexcept override;
+  std::vector<std::string> probe_names() const override { return {"integral_v", "derivative_v"}; }
+  void probes(std::span<double> out) const noexcept override {
+    out[0] = i_;
+    out[1] = d_;
+  }
+
+ private:
+  PidParams p_;
+  double ki_ts_ = 0, d_decay_ = 0, d_gain_ = 0;
+  double a1_ = 0, a0_ = 0, b_inv_ = 0, u_min_ = 0, u_max_ = 0;
+  double i_ = 0, d_ = 0, e_prev_ = 0;
+  bool first_ = true;
+};
+
+}  // namespace ctrlbench

@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// The fractional powers of the terminal sliding surface, computed with as few std::pow calls
+/// as the math allows: |e|^λ and max(|e|, Δ)^(λ−1) share one pow (the second is the first
+/// divided by |e|, or the constant Δ^(λ−1) inside the guard band of eq. (14)), and
+/// sig(s)^ρ is a square root for the paper's ρ = ½.
+
+#include <cmath>
+
+namespace ctrlbench {
+
+/// sig(x)^p = |x|^p·sign(x), eq. (4), by a straightforward pow.
+inline double sig(double x, double p) noexcept { return std::copysign(std::pow(std::abs(x), p), x); }
+
+/// |e|^λ and max(|e|, Δ)^(λ−1) for the TSM surface; `delta_pow` is Δ^(λ−1).
+struct TerminalPowers {
+  double abs_pow_lambda;        ///< |e|^λ
+  double guarded_pow_lambda_m1; ///< max(|e|, Δ)^(λ−1), eq. (14)
+};
+
+inline TerminalPowers terminal_powers(double abs_e, double lambda, double delta,
+                                      double delta_pow) noexcept {
+  const double p = std::pow(abs_e, lambda);  // pow(0, λ) = 0 for λ > 0
+  return {p, abs_e >= delta ? p / abs_e : delta_pow};
+}
+
+/// sig(s)^ρ with the square root when ρ = ½.
+inline double reaching_power(double s, double rho, bool rho_is_half) noexcept {
+  const double a = std::abs(s);
+  return std::copysign(rho_is_half ? std::sqrt(a) : std::pow(a, rho), s);
+}
+
+}  // namespace ctrlbench

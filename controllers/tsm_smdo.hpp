@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Finite-time terminal sliding mode control with a sliding mode disturbance observer,
+/// Li & Yang 2014, eq. (9)–(22), in the consistent reading (design.md §6):
+///
+///   I  += Ts·e0,   e = e0 + k0·I,   ė = ė0 + k0·e0                       (eq. 9, corrected)
+///   s   = ė + μ·sig(e)^λ                                                    (eq. 10)
+///   ē   = max(|e|, Δ)^(λ−1)·ė                                               (eq. 14)
+///   A   = −a1·ẏ − a0·y + k0·ė0 + μλ·ē − r̈                                   (eq. 12, corrected)
+///   u   = (−A − k1·s − k2·sig(s)^ρ − F̂)/b                                   (eq. 22)
+///   σ   = s + z,  v = (D+ε)·sign(σ),  ż = −A − b·u − v,  τ·v̇_eq = v − v_eq,  F̂ = v_eq
+///                                                                           (eq. 15–21)
+/// so that ṡ = −k1·s − k2·sig(s)^ρ + F_d − F̂ and σ̇ = F_d − v.
+///
+/// The printed eq. (9) uses a double integral, e = e0 + k0·∬e0, which makes e = 0 an
+/// undamped oscillation of e0 at √k0 rad/s, and the printed eq. (12) drops the k0 term of ṡ.
+/// `variant = as_printed` runs them as printed, to show what the errata do.
+/// Without the observer (`tsm`), F̂ = 0.
+
+#include "controllers/controller.hpp"
+
+namespace ctrlbench {
+
+struct TsmSmdoParams {
+  double mu = 1.0;        ///< μ, eq. (10)
+  double lambda = 0.85;   ///< λ ∈ (0.5, 1), eq. (10)
+  double rho = 0.5;       ///< ρ ∈ (0, 1), eq. (11)
+  double tau = 0.01;      ///< τ of the observer's low-pass, s, eq. (20)
+  double k0 = 2.5e4;      ///< 1/s, eq. (9)
+  double k1 = 1.5e7;      ///< 1/s, eq. (11)
+  double k2 = 1.5e7;      ///< eq. (11)
+  double d_eps = 5.0;     ///< D + ε, m/s², eq. (17)
+  double delta = 1e-9;    ///< Δ of eq. (14), m (the paper gives no value)
+  bool as_printed = false;
+  bool observer = true;
+};
+
+class TsmSmdo final : public Controller {
+ public:
+  /// Validates every parameter (ConfigError naming the field, the value and the range).
+  explicit TsmSmdo(const TsmSmdoParams& p);
+
+  void reset(const NominalModel& model, double Ts) override;
+  double step(const Sample& s) noexcept override;
+  std::vector<std::string> probe_names() const override;
+  void probes(std::span<double> out) const noexcept override;
+
+  const TsmSmdoParams& params() const noexcept { return p_; }
+  double sliding_variable() const noexcept { return s_; }
+  double disturbance_estimate() const noexcept { return f_hat_; }
+  double observer_sliding_variable() const noexcept { return sigma_; }
+
+ private:
+  TsmSmdoParams p_;
+  // From reset(): the model and derived constants.
+  double a1_ = 0, a0_ = 0, b_inv_ = 0, b_ = 0, Ts_ = 0, u_min_ = 0, u_max_ = 0;
+  double mu_lambda_ = 0, delta_pow_ = 0, filter_gain_ = 0;
+  bool rho_is_half_ = false;
+  // State.
+  double i1_ = 0, i2_ = 0;  // ∫e0, and ∬e0 for the as-printed variant
+  double z_ = 0, f_hat_ = 0;
+  // Last values, for probes.
+  double s_ = 0, sigma_ = 0, e_ = 0;
+};
+
+}  // namespace ctrlbench

@@ -1,0 +1,71 @@
+// Every built-in controller by name, and the errors a user sees.
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "controller_fixtures.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+
+class EveryController : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryController, RunsAClosedLoopThatConverges) {
+  const auto run = testing::run_loop(GetParam(), nullptr, "li2014", nullptr, "step_1um", nullptr, 1e-8, 1e-3, 100);
+  ASSERT_FALSE(run.trace.diverged);
+  const double final_error = std::abs(run.trace.y.back() - run.trace.r.back());
+  EXPECT_LT(final_error, 0.01e-6) << GetParam();  // within 1 % of the step after 1 ms
+  for (double u : run.trace.u) ASSERT_TRUE(std::isfinite(u));
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtins, EveryController, ::testing::Values("tsm_smdo", "tsm", "bl_smc", "pid"));
+
+std::string error_of(const std::string& name, const nlohmann::json& params) {
+  try {
+    testing::registries().controllers.create(name, params);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(ControllerRegistry, BadParametersNameFieldValueAndRange) {
+  EXPECT_THAT(error_of("tsm_smdo", {{"lambda", 1.2}}),
+              AllOf(HasSubstr("tsm_smdo.lambda"), HasSubstr("1.2"), HasSubstr("(0.5, 1)")));
+  EXPECT_THAT(error_of("tsm_smdo", {{"rho", 0.0}}), AllOf(HasSubstr("tsm_smdo.rho"), HasSubstr("(0, 1)")));
+  EXPECT_THAT(error_of("tsm", {{"k1", -1.5e7}}),
+              AllOf(HasSubstr("tsm.k1"), HasSubstr("-1.5e+07"), HasSubstr("(0, inf) 1/s")));
+  EXPECT_THAT(error_of("bl_smc", {{"phi", 0.0}}), AllOf(HasSubstr("bl_smc.phi"), HasSubstr("(0, inf)")));
+  EXPECT_THAT(error_of("pid", {{"kp", "high"}}), AllOf(HasSubstr("pid.kp"), HasSubstr("expected a number")));
+  EXPECT_THAT(error_of("tsm_smdo", {{"variant", "printed"}}),
+              AllOf(HasSubstr("\"printed\""), HasSubstr("consistent|as_printed")));
+  EXPECT_THAT(error_of("tsm_smdo", {{"k3", 1.0}}),
+              AllOf(HasSubstr("unknown parameter 'k3'"), HasSubstr("k0, k1, k2")));
+  // tsm has no observer: its parameters would have no effect, so they are not accepted.
+  EXPECT_THAT(error_of("tsm", {{"d_eps", 5.0}}), HasSubstr("unknown parameter 'd_eps'"));
+}
+
+TEST(ControllerRegistry, UnknownNameListsTheKnownOnes) {
+  EXPECT_THAT(error_of("smc", nullptr),
+              AllOf(HasSubstr("unknown controller 'smc'"), HasSubstr("tsm_smdo, tsm, bl_smc, pid")));
+}
+
+TEST(ControllerRegistry, Table2IsTheDefault) {
+  const auto& e = testing::registries().controllers.get("tsm_smdo");
+  const ParamValues v = validate_params(e.specs, nullptr, "tsm_smdo");
+  EXPECT_EQ(v.number("mu"), 1.0);
+  EXPECT_EQ(v.number("lambda"), 0.85);
+  EXPECT_EQ(v.number("rho"), 0.5);
+  EXPECT_EQ(v.number("tau"), 0.01);
+  EXPECT_EQ(v.number("k0"), 2.5e4);
+  EXPECT_EQ(v.number("k1"), 1.5e7);
+  EXPECT_EQ(v.number("k2"), 1.5e7);
+  EXPECT_EQ(v.number("d_eps"), 5.0);
+}
+
+}  // namespace
+}  // namespace ctrlbench
