@@ -44,7 +44,10 @@ class Pid final : public Controller {
   PidParams p_;
   double ki_ts_ = 0, d_decay_ = 0, d_gain_ = 0;
   double a1_ = 0, a0_ = 0, b_inv_ = 0, u_min_ = 0, u_max_ = 0;
-  double i_ = 0, d_ = 0, e_prev_ = 0;
+  // d_ and e_prev_ are kept apart: stored side by side, the compiler merges them into one
+  // 16-byte store, and the next step's 8-byte load of its upper half cannot be forwarded
+  // from it (a store-forwarding stall on the loop-carried path: 5.8 ns a step instead of 3).
+  double d_ = 0, i_ = 0, e_prev_ = 0;
   bool first_ = true;
 };
 

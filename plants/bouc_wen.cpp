@@ -14,12 +14,14 @@ namespace {
 // (1 − e^(−x))/x for x ≥ 0: the exact gain of dh/dq = a − c·h over q, divided by q.
 // A ZOH input at a short period moves by small increments (x ≈ 1e-5 in closed loop at
 // 10 ns), where the series 1 − x/2 + x²/6 − x³/24 + x⁴/120 is exact to rounding
-// (remainder ≤ x⁵/720 < 2e-18 below 1e-3) and costs four multiply-adds instead of an
-// expm1 and a division. It sits on the loop's critical path (u → h → x → y → u).
+// (remainder ≤ x⁵/720 < 2e-18 below 1e-3) and costs a few multiply-adds instead of an
+// expm1 and a division. It sits on the loop's critical path (u → h → x → y → u), so it is
+// evaluated in Estrin's form, three operations deep instead of Horner's eight.
 double one_minus_exp_ratio(double x) noexcept {
   if (x < 1e-3) {
-    constexpr double c2 = -1.0 / 2, c3 = 1.0 / 6, c4 = -1.0 / 24, c5 = 1.0 / 120;
-    return 1.0 + x * (c2 + x * (c3 + x * (c4 + x * c5)));
+    constexpr double c1 = -1.0 / 2, c2 = 1.0 / 6, c3 = -1.0 / 24, c4 = 1.0 / 120;
+    const double x2 = x * x;
+    return (1.0 + c1 * x) + x2 * ((c2 + c3 * x) + x2 * c4);
   }
   return -std::expm1(-x) / x;
 }
