@@ -1,79 +1,143 @@
 #include "bench/metrics.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace ctrlbench {
 namespace {
-double row_period(const Trace& tr) { return tr.size() > 1 ? tr.t[1] - tr.t[0] : 0.0; }
-}  // namespace
-
-TrackingMetrics tracking_metrics(const Trace& tr, double from_s) {
-  TrackingMetrics m;
-  const double dt = row_period(tr);
-  double sum2 = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < tr.size(); ++i) {
-    if (tr.t[i] < from_s) continue;
-    const double e = tr.y[i] - tr.r[i];
-    const double a = std::abs(e);
-    ++n;
-    sum2 += e * e;
-    m.iae += a * dt;
-    m.itae += tr.t[i] * a * dt;
-    if (a > m.max_abs_error_m) {
-      m.max_abs_error_m = a;
-      m.error_at_max_m = e;
-      m.time_at_max_s = tr.t[i];
-    }
-  }
-  m.ise = sum2 * dt;
-  m.rmse_m = n ? std::sqrt(sum2 / static_cast<double>(n)) : 0.0;
-  return m;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-StepMetrics step_metrics(const Trace& tr, double t_step, double y0, double y1, double band) {
-  StepMetrics m;
-  const double height = y1 - y0;
-  const double tol = band * std::abs(height);
+MetricsConfig metrics_config(const Reference& reference, double dt_s, long long rows) {
+  MetricsConfig c;
+  c.dt_s = dt_s;
+  c.rows = rows;
+  c.step = reference.step_shape();
+  c.staircase = reference.staircase_shape();
+  return c;
+}
+
+MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : c_(config) {
+  if (c_.step) step_ = {c_.step->y1, c_.step->y1 - c_.step->y0, c_.step->t_step};
+}
+
+// Settling is the last time |y − target| left the band, measured from the transient's start;
+// the peak is the largest excursion past the target in the direction of the step.
+void MetricsAccumulator::Settling::add(double t, double y, double band) noexcept {
   const double dir = height >= 0 ? 1.0 : -1.0;
-  double peak = 0.0;  // largest excursion beyond y1, in the step's direction
-  std::optional<double> t10, t90;
-  double last_out = t_step;
-  bool ever_out = false;
-  for (std::size_t i = 0; i < tr.size(); ++i) {
-    if (tr.t[i] < t_step) continue;
-    const double progress = (tr.y[i] - y0) * dir;  // ≥ 0 towards y1
-    if (!t10 && progress >= 0.1 * std::abs(height)) t10 = tr.t[i];
-    if (!t90 && progress >= 0.9 * std::abs(height)) t90 = tr.t[i];
-    peak = std::max(peak, (tr.y[i] - y1) * dir);
-    if (std::abs(tr.y[i] - y1) > tol) {
-      last_out = tr.t[i];
-      ever_out = true;
-    }
+  const double progress = (y - (target - height)) * dir;
+  const double h = std::abs(height);
+  if (!t10 && progress >= 0.1 * h) {
+    t10 = true;
+    t10_at = t;
   }
-  const bool ends_inside = !tr.y.empty() && std::abs(tr.y.back() - y1) <= tol;
-  if (ends_inside) m.settling_time_s = ever_out ? last_out + row_period(tr) - t_step : 0.0;
-  if (t10 && t90) m.rise_time_s = *t90 - *t10;
-  m.overshoot_pct = height != 0 ? 100.0 * peak / std::abs(height) : 0.0;
-  const std::size_t tail = std::max<std::size_t>(1, tr.size() / 10);
-  double sum = 0.0;
-  for (std::size_t i = tr.size() - tail; i < tr.size(); ++i) sum += tr.y[i] - tr.r[i];
-  m.steady_state_error_m = tr.size() ? sum / static_cast<double>(tail) : 0.0;
+  if (!t90 && progress >= 0.9 * h) {
+    t90 = true;
+    t90_at = t;
+  }
+  peak = std::max(peak, (y - target) * dir);
+  if (!inside(y, band)) last_out = t;
+}
+
+void MetricsAccumulator::add(double t, double r, double y, double u, bool saturated) noexcept {
+  const double e = y - r;
+  const double a = std::abs(e);
+  if (n_ == 0) {
+    t_first_ = t;
+    u_prev_ = u;
+  }
+  sum_e2_ += e * e;
+  sum_abs_ += a;
+  sum_t_abs_ += t * a;
+  if (a > max_abs_) {
+    max_abs_ = a;
+    e_at_max_ = e;
+    t_at_max_ = t;
+  }
+  if (n_ >= c_.rows - std::max<long long>(1, c_.rows / 10)) {
+    tail_sum_ += e;
+    ++in_window_tail_;
+  }
+  u_max_ = std::max(u_max_, std::abs(u));
+  sum_u2_ += u * u;
+  tv_ += std::abs(u - u_prev_);
+  u_prev_ = u;
+  saturated_ += saturated;
+  t_last_ = t;
+  y_last_ = y;
+
+  if (c_.step && t >= c_.step->t_step) step_.add(t, y, c_.settling_band);
+  if (c_.staircase) {
+    const StaircaseShape& s = *c_.staircase;
+    const int stair = std::min(static_cast<int>(std::floor(t / s.dwell)), s.count - 1);
+    if (stair != stair_) {
+      if (stair_ >= 0) close_stair();
+      stair_ = stair;
+      stair_settling_ = {r, s.height, stair * s.dwell};
+    }
+    stair_settling_.add(t, y, c_.settling_band);
+    within_half_stair_ += a <= 0.5 * std::abs(s.height);
+  }
+  ++n_;
+}
+
+void MetricsAccumulator::close_stair() noexcept {
+  ++stairs_done_;
+  stair_overshoot_max_ = std::max(stair_overshoot_max_, stair_settling_.peak / std::abs(stair_settling_.height));
+  if (stair_settling_.inside(y_last_, c_.settling_band)) {
+    const double settle = std::max(0.0, stair_settling_.last_out + c_.dt_s - stair_settling_.start);
+    ++stairs_settled_;
+    stair_settle_sum_ += settle;
+    stair_settle_max_ = std::max(stair_settle_max_, settle);
+  }
+}
+
+Metrics MetricsAccumulator::finish() const {
+  Metrics m;
+  if (n_ == 0) return m;
+  const double dt = c_.dt_s;
+  const double n = static_cast<double>(n_);
+  m["rmse_m"] = std::sqrt(sum_e2_ / n);
+  m["max_abs_error_m"] = max_abs_;
+  m["error_at_max_m"] = e_at_max_;
+  m["time_at_max_s"] = t_at_max_;
+  m["iae"] = sum_abs_ * dt;
+  m["ise"] = sum_e2_ * dt;
+  m["itae"] = sum_t_abs_ * dt;
+  m["u_max_abs_v"] = u_max_;
+  m["u_rms_v"] = std::sqrt(sum_u2_ / n);
+  const double span = t_last_ - t_first_ + dt;
+  m["u_total_variation_v_per_s"] = span > 0 ? tv_ / span : 0.0;
+  m["saturation_fraction"] = static_cast<double>(saturated_) / n;
+  if (c_.step) {
+    const Settling& s = step_;
+    const bool settled = s.inside(y_last_, c_.settling_band);
+    m["settling_time_s"] = settled ? std::max(0.0, s.last_out + dt - s.start) : kNaN;
+    m["overshoot_pct"] = s.height != 0 ? 100.0 * s.peak / std::abs(s.height) : 0.0;
+    m["rise_time_s"] = s.t10 && s.t90 ? s.t90_at - s.t10_at : kNaN;
+    m["steady_state_error_m"] = in_window_tail_ ? tail_sum_ / static_cast<double>(in_window_tail_) : 0.0;
+  }
+  if (c_.staircase) {
+    // The stair under way is closed as if the run ended there.
+    MetricsAccumulator last = *this;
+    if (last.stair_ >= 0) last.close_stair();
+    m["stairs"] = last.stairs_done_;
+    m["stairs_settled"] = last.stairs_settled_;
+    m["stair_settling_time_mean_s"] =
+        last.stairs_settled_ ? last.stair_settle_sum_ / last.stairs_settled_ : kNaN;
+    m["stair_settling_time_max_s"] = last.stairs_settled_ ? last.stair_settle_max_ : kNaN;
+    m["stair_overshoot_max_pct"] = 100.0 * last.stair_overshoot_max_;
+    m["within_half_stair_fraction"] = static_cast<double>(within_half_stair_) / n;
+    m["steady_state_error_m"] = in_window_tail_ ? tail_sum_ / static_cast<double>(in_window_tail_) : 0.0;
+  }
   return m;
 }
 
-ControlMetrics control_metrics(const Trace& tr) {
-  ControlMetrics m;
-  double sum2 = 0.0, tv = 0.0;
-  for (std::size_t i = 0; i < tr.size(); ++i) {
-    m.u_max_abs_v = std::max(m.u_max_abs_v, std::abs(tr.u[i]));
-    sum2 += tr.u[i] * tr.u[i];
-    if (i > 0) tv += std::abs(tr.u[i] - tr.u[i - 1]);
-  }
-  if (tr.size()) m.u_rms_v = std::sqrt(sum2 / static_cast<double>(tr.size()));
-  const double duration = tr.size() > 1 ? tr.t.back() - tr.t.front() : 0.0;
-  m.u_total_variation_v_per_s = duration > 0 ? tv / duration : 0.0;
-  return m;
+Metrics trace_metrics(const Trace& tr, const Reference& reference) {
+  const double dt = tr.size() > 1 ? tr.t[1] - tr.t[0] : 0.0;
+  MetricsAccumulator acc(metrics_config(reference, dt, static_cast<long long>(tr.size())));
+  for (std::size_t i = 0; i < tr.size(); ++i) acc.add(tr.t[i], tr.r[i], tr.y[i], tr.u[i], false);
+  return acc.finish();
 }
 
 }  // namespace ctrlbench

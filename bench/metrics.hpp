@@ -1,43 +1,68 @@
 #pragma once
 /// @file
-/// Accuracy and control metrics of a trace (design.md §7), on e = y − r.
-/// Integrals are rectangle sums over the recorded rows (period Ts·decimation).
+/// Accuracy and control metrics (design.md §7) on e = y − r, accumulated row by row so a run
+/// of 1e9 steps needs no trace: the loop feeds every step, and a recorded trace can be fed
+/// afterwards the same way. Keys carry their unit; a metric that does not apply to the
+/// reference is absent, and one that applies but has no value (a step that never settles) is
+/// NaN, written as null.
 
+#include <cmath>
+#include <map>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "bench/trace.hpp"
+#include "references/reference.hpp"
 
 namespace ctrlbench {
 
-struct TrackingMetrics {
-  double rmse_m = 0.0;
-  double max_abs_error_m = 0.0;
-  double error_at_max_m = 0.0;   ///< signed e at the instant of the largest |e|
-  double time_at_max_s = 0.0;
-  double iae = 0.0;              ///< ∫|e| dt, m·s
-  double ise = 0.0;              ///< ∫e² dt, m²·s
-  double itae = 0.0;             ///< ∫t·|e| dt, m·s²
+using Metrics = std::map<std::string, double>;
+
+struct MetricsConfig {
+  double dt_s = 0.0;        ///< time between rows
+  long long rows = 0;       ///< rows that will be fed (for the steady-state tail, the last 10 %)
+  std::optional<StepShape> step;
+  std::optional<StaircaseShape> staircase;
+  double settling_band = 0.01;  ///< fraction of the step (or stair) height
 };
 
-struct StepMetrics {
-  std::optional<double> settling_time_s;  ///< last exit from the ±1 % band, from the step instant; empty if it never settles
-  double overshoot_pct = 0.0;             ///< of |step|
-  std::optional<double> rise_time_s;      ///< 10 % to 90 % of the step
-  double steady_state_error_m = 0.0;      ///< mean e over the last 10 % of the run
+/// The metrics that apply to `reference` over `rows` rows `dt_s` apart.
+MetricsConfig metrics_config(const Reference& reference, double dt_s, long long rows);
+
+class MetricsAccumulator {
+ public:
+  explicit MetricsAccumulator(const MetricsConfig& config);
+  /// One row: time, reference, true position, applied input, whether the actuator limited it.
+  void add(double t, double r, double y, double u, bool saturated) noexcept;
+  Metrics finish() const;
+
+ private:
+  struct Settling {  // one step's (or stair's) transient
+    double target = 0, height = 0, start = 0;
+    double last_out = -1, peak = 0;
+    bool t10 = false, t90 = false;
+    double t10_at = 0, t90_at = 0;
+    void add(double t, double y, double band) noexcept;
+    bool inside(double y, double band) const noexcept { return std::abs(y - target) <= band * std::abs(height); }
+  };
+  void close_stair() noexcept;
+
+  MetricsConfig c_;
+  long long n_ = 0, in_window_tail_ = 0, saturated_ = 0, within_half_stair_ = 0;
+  double sum_e2_ = 0, sum_abs_ = 0, sum_t_abs_ = 0, max_abs_ = 0, e_at_max_ = 0, t_at_max_ = 0;
+  double tail_sum_ = 0;
+  double u_max_ = 0, sum_u2_ = 0, tv_ = 0, u_prev_ = 0, t_first_ = 0, t_last_ = 0;
+  double y_last_ = 0;
+  Settling step_;
+  // Staircase: the stair under way and what finished stairs gave.
+  int stair_ = -1;
+  Settling stair_settling_;
+  int stairs_done_ = 0, stairs_settled_ = 0;
+  double stair_settle_sum_ = 0, stair_settle_max_ = 0, stair_overshoot_max_ = 0;
 };
 
-struct ControlMetrics {
-  double u_max_abs_v = 0.0;
-  double u_rms_v = 0.0;
-  double u_total_variation_v_per_s = 0.0;  ///< Σ|Δu| / duration: chattering
-};
-
-/// Over rows with t ≥ from_s (the evaluation window).
-TrackingMetrics tracking_metrics(const Trace& trace, double from_s = 0.0);
-
-/// A step from `y0` to `y1` at `t_step` (s); `band` is the settling band as a fraction.
-StepMetrics step_metrics(const Trace& trace, double t_step, double y0, double y1, double band = 0.01);
-
-ControlMetrics control_metrics(const Trace& trace);
+/// Feeds every row of `trace` (row spacing from its times).
+Metrics trace_metrics(const Trace& trace, const Reference& reference);
 
 }  // namespace ctrlbench

@@ -10,8 +10,8 @@
 
 namespace ctrlbench {
 
-/// Runs the loop and keeps every `stride`-th sample the controller saw, where the stride
-/// spreads at most `max_samples` over the whole run.
+/// Runs the loop and keeps up to `max_samples` of the samples the controller saw, spread
+/// evenly over the run.
 std::vector<Sample> record_inputs(SampledPlant& plant, Controller& controller, const Reference& reference,
                                   const SimConfig& config, std::size_t max_samples);
 

@@ -1,5 +1,6 @@
 #include "bench/simulate.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/params.hpp"
@@ -16,7 +17,7 @@ long long step_count(const SimConfig& c, const Reference& reference) {
 }
 
 Trace simulate(SampledPlant& plant, Controller& controller, const Reference& reference,
-               const SimConfig& c) {
+               const SimConfig& c, MetricsAccumulator* metrics) {
   const long long n = step_count(c, reference);
   require_in("sim.decimation", c.decimation, Range::closed(1, 1e9));
   require_in("sim.divergence_bound_m", c.divergence_bound_m, Range::positive(), "m");
@@ -32,6 +33,10 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
   tr.probes.assign(tr.probe_names.size(), {});
   for (auto& column : tr.probes) column.reserve(rows);
   std::vector<double> probe_values(tr.probe_names.size());
+  const auto want = static_cast<long long>(c.input_samples);
+  const long long input_stride = want > 0 ? std::max(1LL, (n + want - 1) / want) : n + 1;
+  tr.inputs.reserve(c.input_samples);
+  long long until_input = 0;
 
   int until_record = 0;
   long long k = 0;
@@ -40,8 +45,14 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
     const double t = static_cast<double>(k) * c.dt_s;
     const RefPoint ref = reference.at(t);
     const Measurement m = plant.measure();
-    const double u = controller.step({t, m.y, m.ydot, ref.r, ref.rdot, ref.rddot});
+    const Sample x{t, m.y, m.ydot, ref.r, ref.rdot, ref.rddot};
+    if (until_input-- == 0 && tr.inputs.size() < c.input_samples) {
+      tr.inputs.push_back(x);
+      until_input = input_stride - 1;
+    }
+    const double u = controller.step(x);
     const double applied = plant.apply(u);
+    if (metrics) metrics->add(t, ref.r, y_true, applied, plant.saturated());
     if (until_record == 0) {
       until_record = c.decimation;
       tr.t.push_back(t);

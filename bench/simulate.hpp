@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "bench/metrics.hpp"
 #include "bench/trace.hpp"
 #include "controllers/controller.hpp"
 #include "plants/sampled_plant.hpp"
@@ -19,12 +20,14 @@ struct SimConfig {
   int decimation = 1;            ///< record one row every `decimation` periods
   std::uint64_t seed = 0;        ///< seeds the sensor noise
   double divergence_bound_m = 1.0;  ///< |y| beyond this is divergence, like a non-finite state
+  std::size_t input_samples = 0;   ///< keep up to this many controller inputs, spread over the run
 };
 
 /// Runs one closed loop and returns its trace. Throws ConfigError for a bad SimConfig
 /// (before the loop starts); a diverging run is a result (Trace::diverged), not an error.
+/// With `metrics`, every step (not only the recorded rows) is fed to it.
 Trace simulate(SampledPlant& plant, Controller& controller, const Reference& reference,
-               const SimConfig& config);
+               const SimConfig& config, MetricsAccumulator* metrics = nullptr);
 
 /// The number of control periods `config` asks for with `reference`.
 long long step_count(const SimConfig& config, const Reference& reference);

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/nominal_model.hpp"
+
 namespace ctrlbench {
 
 struct Trace {
@@ -17,6 +19,7 @@ struct Trace {
   std::vector<double> u;  ///< applied input, V
   std::vector<std::string> probe_names;
   std::vector<std::vector<double>> probes;  ///< one column per probe name
+  std::vector<Sample> inputs;  ///< controller inputs kept for replay timing (SimConfig::input_samples)
 
   long long steps = 0;        ///< control periods simulated
   int decimation = 1;         ///< one recorded row every `decimation` periods

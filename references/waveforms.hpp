@@ -13,6 +13,7 @@ class StepReference final : public Reference {
   StepReference(double amplitude, double start, double smoothing, double duration);
   RefPoint at(double t) const noexcept override;
   double duration() const noexcept override { return duration_; }
+  std::optional<StepShape> step_shape() const override { return StepShape{start_, 0.0, amplitude_}; }
 
  private:
   double amplitude_, start_, smoothing_, duration_;
@@ -35,9 +36,9 @@ class StaircaseReference final : public Reference {
   StaircaseReference(double height, double dwell, int count);
   RefPoint at(double t) const noexcept override;
   double duration() const noexcept override { return dwell_ * count_; }
-  double height() const noexcept { return height_; }
-  double dwell() const noexcept { return dwell_; }
-  int count() const noexcept { return count_; }
+  std::optional<StaircaseShape> staircase_shape() const override {
+    return StaircaseShape{height_, dwell_, count_};
+  }
 
  private:
   double height_, dwell_;

@@ -28,10 +28,10 @@ void BM_ControllerStep(benchmark::State& state, std::string name) {
   auto c = reg.controllers.create(name, nullptr);
   auto plant = reg.plants.create("li2014", nullptr);
   c->reset(plant->nominal(), kTs);
-  const std::size_t mask = inputs.size() - 1;  // a power of two
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(c->step(inputs[i++ & mask]));
+    benchmark::DoNotOptimize(c->step(inputs[i]));
+    if (++i == inputs.size()) i = 0;
   }
   state.SetItemsProcessed(state.iterations());
 }

@@ -1,1 +1,1 @@
-ctrlbench_test(bench_tests simulate_test.cpp hysteresis_loop_test.cpp)
+ctrlbench_test(bench_tests simulate_test.cpp hysteresis_loop_test.cpp metrics_test.cpp)

@@ -38,12 +38,10 @@ TEST(BlSmc, InsideTheLayerItIsLinear) {
 
 TEST(BlSmc, Li2014StepSettlesWithoutOvershoot) {
   const auto run = testing::run_loop("bl_smc", nullptr, "li2014", nullptr, "step_4um", nullptr, 1e-8, 0.0, 10);
-  const StepMetrics m = step_metrics(run.trace, 0.0, 0.0, 4e-6);
-  ASSERT_TRUE(m.settling_time_s.has_value());
   // Sliding on s = ė0 + c·e0 = 0 is e0 ∝ e^(−c·t): 1 % after ln(100)/c = 0.184 ms, plus the
   // 10 µs reaching phase.
-  EXPECT_NEAR(*m.settling_time_s, std::log(100.0) / 2.5e4, 0.015e-3);
-  EXPECT_LT(m.overshoot_pct, 0.01);
+  EXPECT_NEAR(run.metrics.at("settling_time_s"), std::log(100.0) / 2.5e4, 0.015e-3);
+  EXPECT_LT(run.metrics.at("overshoot_pct"), 0.01);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@ inline const Registries& registries() {
 
 struct LoopResult {
   Trace trace;
+  Metrics metrics;  ///< over every step, not only the recorded rows
   std::unique_ptr<Controller> controller;
 };
 
@@ -34,8 +35,9 @@ inline LoopResult run_loop(const std::string& controller, const nlohmann::json& 
   sim.dt_s = dt_s;
   sim.duration_s = duration_s;
   sim.decimation = decimation;
-  Trace tr = simulate(*p, *c, *r, sim);
-  return {std::move(tr), std::move(c)};
+  MetricsAccumulator acc(metrics_config(*r, dt_s, step_count(sim, *r)));
+  Trace tr = simulate(*p, *c, *r, sim, &acc);
+  return {std::move(tr), acc.finish(), std::move(c)};
 }
 
 /// linear2 with li2014's nominal coefficients: the model a controller knows is exact.

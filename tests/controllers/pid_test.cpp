@@ -60,22 +60,23 @@ TEST(Pid, FeedforwardAloneInvertsAnExactModel) {
   const auto run = testing::run_loop("pid", {{"kp", 0.0}, {"ki", 0.0}, {"kd", 0.0}, {"feedforward", true}},
                                      "linear2", testing::nominal_li2014(), "sine", {{"offset_m", 0.0}, {"phase_rad", 0.0}},
                                      1e-7, 0.2);
-  const TrackingMetrics m = tracking_metrics(run.trace);
   // The start: ẏ(0) = 0 ≠ ṙ(0) = 1.26e-4 m/s, a velocity error the plant's poles
   // (−100 and −12 215 1/s) turn into ≈ ṙ(0)/12 215 ≈ 1e-8 m, decaying at −100 1/s.
-  EXPECT_LT(m.max_abs_error_m, 1.2e-8);
+  EXPECT_LT(run.metrics.at("max_abs_error_m"), 1.2e-8);
   // After 0.1 s that is e^(−10)·1e-8 ≈ 5e-13; what is left is the ZOH's half-sample delay,
   // ṙ·Ts/2 ≤ 1.26e-4·5e-8 ≈ 6.3e-12 m.
-  EXPECT_LT(tracking_metrics(run.trace, 0.1).max_abs_error_m, 1.3e-11);
+  double late = 0;
+  for (std::size_t i = 0; i < run.trace.size(); ++i) {
+    if (run.trace.t[i] >= 0.1) late = std::max(late, std::abs(run.trace.y[i] - run.trace.r[i]));
+  }
+  EXPECT_LT(late, 1.3e-11);
 }
 
 TEST(Pid, Li2014StepSettlesAsDesigned) {
   // (s + ω)³ with ω = 5e4 rad/s: the default gains.
   const auto run = testing::run_loop("pid", nullptr, "li2014", nullptr, "step_1um", nullptr, 1e-8, 0.0, 10);
-  const StepMetrics m = step_metrics(run.trace, 0.0, 0.0, 1e-6);
-  ASSERT_TRUE(m.settling_time_s.has_value());
-  EXPECT_NEAR(*m.settling_time_s, 0.18e-3, 0.02e-3);
-  EXPECT_NEAR(m.overshoot_pct, 24.5, 1.0);  // the PID's zeros: the price of the fast poles
+  EXPECT_NEAR(run.metrics.at("settling_time_s"), 0.18e-3, 0.02e-3);
+  EXPECT_NEAR(run.metrics.at("overshoot_pct"), 24.5, 1.0);  // the PID's zeros: the price of the fast poles
 }
 
 }  // namespace

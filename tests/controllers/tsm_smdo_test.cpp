@@ -74,23 +74,22 @@ TEST(TsmSmdo, ObserverEstimatesAConstantDisturbanceWithin2PercentAfter5Tau) {
 TEST(TsmSmdo, Li2014OneMicronStepSettlesWithUnderOnePercentOvershoot) {
   const auto run = testing::run_loop("tsm_smdo", nullptr, "li2014", nullptr, "step_1um", nullptr, kTs, 0.0, 10);
   ASSERT_FALSE(run.trace.diverged);
-  const StepMetrics m = step_metrics(run.trace, 0.0, 0.0, 1e-6);
-  ASSERT_TRUE(m.settling_time_s.has_value()) << "never settled into the 1 % band";
+  const Metrics& m = run.metrics;
+  ASSERT_FALSE(std::isnan(m.at("settling_time_s"))) << "never settled into the 1 % band";
   // The paper's Table 3 reports 1.40 ms and 0.50 %; an independent simulation of the
   // consistent reading settles in ≈ 0.18 ms with ≈ 0.04 % overshoot.
-  EXPECT_NEAR(*m.settling_time_s, 0.18e-3, 0.02e-3);
-  EXPECT_LT(m.overshoot_pct, 1.0);
-  EXPECT_LT(m.overshoot_pct, 0.06);
-  EXPECT_LT(std::abs(m.steady_state_error_m), 1e-9);
+  EXPECT_NEAR(m.at("settling_time_s"), 0.18e-3, 0.02e-3);
+  EXPECT_LT(m.at("overshoot_pct"), 1.0);
+  EXPECT_LT(m.at("overshoot_pct"), 0.06);
+  EXPECT_LT(std::abs(m.at("steady_state_error_m")), 1e-9);
 }
 
 TEST(TsmSmdo, AsPrintedVariantDoesNotSettleInFiveMilliseconds) {
   // e = e0 + k0·∬e0 makes e = 0 an undamped oscillation of e0 at √k0 ≈ 158 rad/s.
   const auto run = testing::run_loop("tsm_smdo", {{"variant", "as_printed"}}, "li2014", nullptr, "step_1um",
                                      nullptr, kTs, 0.0, 100);
-  const StepMetrics m = step_metrics(run.trace, 0.0, 0.0, 1e-6);
-  EXPECT_FALSE(m.settling_time_s.has_value());
-  EXPECT_GT(std::abs(m.steady_state_error_m), 0.1e-6);
+  EXPECT_TRUE(std::isnan(run.metrics.at("settling_time_s")));
+  EXPECT_GT(std::abs(run.metrics.at("steady_state_error_m")), 0.1e-6);
 }
 
 Sample sample(double y, double ydot, double r, double rdot) { return {0.0, y, ydot, r, rdot, 0.0}; }
