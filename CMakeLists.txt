@@ -30,7 +30,20 @@ if(CTRLBENCH_SANITIZE)
   target_link_options(ctrlbench_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp @ONLY)
+# What a report's context block says about the build.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE CTRLBENCH_GIT_SHA OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CTRLBENCH_GIT_SHA)
+  set(CTRLBENCH_GIT_SHA "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _build_type_upper)
+set(CTRLBENCH_FLAGS_STRING "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_build_type_upper}} -Wall -Wextra -Wpedantic -fno-math-errno")
+if(CTRLBENCH_SANITIZE)
+  string(APPEND CTRLBENCH_FLAGS_STRING " -fsanitize=address,undefined")
+endif()
+string(STRIP "${CTRLBENCH_FLAGS_STRING}" CTRLBENCH_FLAGS_STRING)
+configure_file(core/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/build_info.hpp @ONLY)
 
 # The framework: everything but the command line.
 add_library(ctrlbench_framework)
@@ -46,6 +59,7 @@ add_subdirectory(core)
 add_subdirectory(plants)
 add_subdirectory(references)
 add_subdirectory(controllers)
+add_subdirectory(reports)
 add_subdirectory(bench)
 
 if(CTRLBENCH_BUILD_TESTS)

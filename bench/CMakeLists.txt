@@ -1,5 +1,15 @@
-target_sources(ctrlbench_framework PRIVATE builtins.cpp hysteresis_loop.cpp metrics.cpp recorded_inputs.cpp
-  simulate.cpp trace.cpp)
+# suites/*.json compiled in as string literals (one source of truth: the files).
+file(GLOB _suite_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/suites/*.json)
+list(SORT _suite_files)
+set(CTRLBENCH_SUITE_TEXTS "")
+foreach(_f IN LISTS _suite_files)
+  file(READ ${_f} _text)
+  string(APPEND CTRLBENCH_SUITE_TEXTS "    R\"ctrlbench_suite(${_text})ctrlbench_suite\",\n")
+endforeach()
+configure_file(builtin_suites_data.hpp.in ${PROJECT_BINARY_DIR}/generated/bench/builtin_suites_data.hpp @ONLY)
+
+target_sources(ctrlbench_framework PRIVATE builtin_suites.cpp builtins.cpp hysteresis_loop.cpp metrics.cpp recorded_inputs.cpp timing.cpp
+  progress.cpp runner.cpp simulate.cpp suite.cpp trace.cpp)
 
 add_executable(ctrlbench main.cpp)
 target_link_libraries(ctrlbench PRIVATE ctrlbench_framework CLI11::CLI11 ctrlbench_options)

@@ -6,9 +6,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include "bench/builtin_suites.hpp"
 #include "bench/builtins.hpp"
 #include "bench/hysteresis_loop.hpp"
-#include "core/version.hpp"
+#include "bench/runner.hpp"
+#include "core/build_info.hpp"
+#include "reports/summary.hpp"
 
 namespace {
 
@@ -62,15 +67,45 @@ int run_demo(const Registries& reg, const std::string& plant_name, double amplit
   return 0;
 }
 
+struct RunArgs {
+  std::string suite;
+  std::string out = "reports/latest.json";
+  RunOptions options;
+  bool no_timing = false;
+};
+
+Suite resolve_suite(const std::string& arg, const Registries& reg) {
+  const std::string name = arg.empty() ? kDefaultSuite : arg;
+  if (std::filesystem::exists(name)) return load_suite(name, reg);
+  if (const BuiltinSuite* b = find_builtin_suite(name)) return parse_suite(b->json, "built-in suite " + b->name, reg);
+  std::string known;
+  for (const auto& b : builtin_suites()) known += (known.empty() ? "" : ", ") + b.name;
+  throw ConfigError(name + ": no such suite file, and no built-in suite of that name (built-in: " + known + ")");
+}
+
+int run_command(const Registries& reg, RunArgs args) {
+  const Suite suite = resolve_suite(args.suite, reg);  // every error before anything runs
+  args.options.timing = !args.no_timing;
+  expand_cases(suite, args.options.filter);            // a filter that selects nothing, too
+  Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
+  std::cerr << "suite " << suite.name << " (" << suite.source << "), dt = " << suite.sim.dt_s << " s"
+            << (args.options.full ? ", full length" : "") << "\n";
+  const report::Report r = run_suite(suite, reg, args.options, progress);
+  report::write_atomically(r, args.out);
+  report::write_summary(std::cout, r);
+  std::cout << "\nreport: " << args.out << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"ctrlbench: benchmark and compare feedback controllers (TSM+SMDO of Li & Yang 2014, "
                "PID, boundary-layer SMC, TSM) on shared plants and references."};
-  app.set_version_flag("--version", std::string("ctrlbench ") + ctrlbench::kVersion);
-  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", std::string("ctrlbench ") + ctrlbench::build_info::kVersion);
+  app.require_subcommand(1, 1);
 
-  auto* demo = app.add_subcommand("demo", "open-loop hysteresis loop of the paper's Figure 1 (the default job)");
+  auto* demo = app.add_subcommand("demo", "open-loop hysteresis loop of the paper's Figure 1");
   std::string plant_name = "li2014";
   double amplitude_v = 10.0;
   double dt_s = 1e-6;
@@ -83,11 +118,26 @@ int main(int argc, char** argv) {
   demo->add_option("--csv", csv, "where to write the last period's loop as CSV (u_v is the input, y_m the output); - for stdout")
       ->capture_default_str();
 
-  auto* list = app.add_subcommand("list", "list registered controllers, plants and references");
+  RunArgs run_args;
+  auto* run = app.add_subcommand("run", "run a suite: simulate every case (controller x plant x reference x seed), "
+                                        "time every controller's step(), write a JSON report and print a summary");
+  run->add_option("suite", run_args.suite, "suite file (JSON) or built-in suite name (`ctrlbench list suites`); "
+                                           "default: li2014, the paper's Section 4");
+  run->add_option("-o,--output", run_args.out, "report file, written atomically")->capture_default_str();
+  run->add_option("--threads", run_args.options.threads, "simulation threads (default: the cores); results are "
+                                                         "bit-identical whatever the count");
+  run->add_option("--filter", run_args.options.filter, "run only cases whose id (controller/plant/reference) "
+                                                       "matches this regular expression");
+  run->add_option("--traces", run_args.options.traces_dir, "write each case's trace (t, r, y, e, u, probes) as CSV here");
+  run->add_flag("--full", run_args.options.full, "run the paper's full lengths (e.g. 100 and 1000 stairs) instead "
+                                                 "of the suite's shortened ones");
+  run->add_flag("--no-timing", run_args.no_timing, "skip the per-step timing phase");
+
+  auto* list = app.add_subcommand("list", "list registered controllers, plants, references and built-in suites");
   std::string what = "all";
   std::string params_of;
-  list->add_option("what", what, "controllers | plants | references | all")
-      ->check(CLI::IsMember({"controllers", "plants", "references", "all"}))
+  list->add_option("what", what, "controllers | plants | references | suites | all")
+      ->check(CLI::IsMember({"controllers", "plants", "references", "suites", "all"}))
       ->capture_default_str();
   list->add_option("--params", params_of,
                    "show the parameters of one controller, plant or reference: name, type, default, "
@@ -120,9 +170,14 @@ int main(int argc, char** argv) {
       if (what == "controllers" || what == "all") list_entries("controllers", reg.controllers);
       if (what == "plants" || what == "all") list_entries("plants", reg.plants);
       if (what == "references" || what == "all") list_entries("references", reg.references);
+      if (what == "suites" || what == "all") {
+        std::cout << "suites:\n";
+        for (const auto& b : builtin_suites()) std::printf("  %-18s %s\n", b.name.c_str(), b.description.c_str());
+      }
       return 0;
     }
-    return run_demo(reg, plant_name, amplitude_v, dt_s, csv);
+    if (*demo) return run_demo(reg, plant_name, amplitude_v, dt_s, csv);
+    return run_command(reg, run_args);
   } catch (const ConfigError& e) {
     std::cerr << "ctrlbench: " << e.what() << "\n";
     return 2;

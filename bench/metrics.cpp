@@ -19,6 +19,8 @@ MetricsConfig metrics_config(const Reference& reference, double dt_s, long long 
 
 MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : c_(config) {
   if (c_.step) step_ = {c_.step->y1, c_.step->y1 - c_.step->y0, c_.step->t_step};
+  tail_from_ = c_.rows - std::max<long long>(1, c_.rows / 10);
+  next_stair_at_ = -std::numeric_limits<double>::infinity();
 }
 
 // Settling is the last time |y − target| left the band, measured from the transient's start;
@@ -54,7 +56,7 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
     e_at_max_ = e;
     t_at_max_ = t;
   }
-  if (n_ >= c_.rows - std::max<long long>(1, c_.rows / 10)) {
+  if (n_ >= tail_from_) {
     tail_sum_ += e;
     ++in_window_tail_;
   }
@@ -69,11 +71,11 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
   if (c_.step && t >= c_.step->t_step) step_.add(t, y, c_.settling_band);
   if (c_.staircase) {
     const StaircaseShape& s = *c_.staircase;
-    const int stair = std::min(static_cast<int>(std::floor(t / s.dwell)), s.count - 1);
-    if (stair != stair_) {
+    if (t >= next_stair_at_ && stair_ < s.count - 1) {  // a new stair: checked without a division
       if (stair_ >= 0) close_stair();
-      stair_ = stair;
-      stair_settling_ = {r, s.height, stair * s.dwell};
+      stair_ = std::min(static_cast<int>(std::floor(t / s.dwell)), s.count - 1);
+      stair_settling_ = {r, s.height, stair_ * s.dwell};
+      next_stair_at_ = (stair_ + 1) * s.dwell;
     }
     stair_settling_.add(t, y, c_.settling_band);
     within_half_stair_ += a <= 0.5 * std::abs(s.height);

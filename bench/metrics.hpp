@@ -49,6 +49,8 @@ class MetricsAccumulator {
   void close_stair() noexcept;
 
   MetricsConfig c_;
+  long long tail_from_ = 0;  // first row of the steady-state tail
+  double next_stair_at_ = 0;  // time the next stair begins
   long long n_ = 0, in_window_tail_ = 0, saturated_ = 0, within_half_stair_ = 0;
   double sum_e2_ = 0, sum_abs_ = 0, sum_t_abs_ = 0, max_abs_ = 0, e_at_max_ = 0, t_at_max_ = 0;
   double tail_sum_ = 0;

@@ -1,0 +1,26 @@
+#include "bench/builtin_suites.hpp"
+
+#include "bench/builtin_suites_data.hpp"  // generated from suites/*.json by CMake
+
+namespace ctrlbench {
+
+const std::vector<BuiltinSuite>& builtin_suites() {
+  static const std::vector<BuiltinSuite> suites = [] {
+    std::vector<BuiltinSuite> out;
+    for (const char* text : kBuiltinSuiteTexts) {
+      nlohmann::json j = nlohmann::json::parse(text);
+      out.push_back({j.at("name").get<std::string>(), j.value("description", std::string()), std::move(j)});
+    }
+    return out;
+  }();
+  return suites;
+}
+
+const BuiltinSuite* find_builtin_suite(const std::string& name) {
+  for (const auto& s : builtin_suites()) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+}  // namespace ctrlbench

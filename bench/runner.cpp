@@ -1,0 +1,156 @@
+#include "bench/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "bench/simulate.hpp"
+#include "reports/context.hpp"
+
+namespace ctrlbench {
+namespace {
+
+constexpr long long kTraceRows = 20000;  // rows a case's trace keeps when decimation is auto
+
+struct CaseOutput {
+  report::Run run;
+  std::vector<Sample> inputs;
+  NominalModel model;
+};
+
+template <class R>
+nlohmann::json resolved(const R& registry, const std::string& name, const nlohmann::json& params) {
+  return validate_params(registry.get(name).specs, params, name).to_json();
+}
+
+CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const RunOptions& opt) {
+  CaseOutput out;
+  report::Run& run = out.run;
+  const ComponentSpec& cs = s.controllers[c.controller];
+  const ComponentSpec& ps = s.plants[c.plant];
+  const ComponentSpec& rs = s.references[c.reference];
+  run.id = c.id;
+  run.controller = cs.name;
+  run.plant = ps.name;
+  run.reference = rs.name;
+  run.seed = c.seed;
+  run.dt_s = s.sim.dt_s;
+  try {
+    const nlohmann::json cp = effective_params(cs, opt.full);
+    nlohmann::json pp = effective_params(ps, opt.full);
+    if (!s.sim.integrator.empty() && !pp.contains("integrator")) pp["integrator"] = s.sim.integrator;
+    const nlohmann::json rp = effective_params(rs, opt.full);
+    run.params = {{"controller", resolved(reg.controllers, cs.name, cp)},
+                  {"plant", resolved(reg.plants, ps.name, pp)},
+                  {"reference", resolved(reg.references, rs.name, rp)}};
+    auto plant = reg.plants.create(ps.name, pp);
+    auto controller = reg.controllers.create(cs.name, cp);
+    auto reference = reg.references.create(rs.name, rp);
+    run.integrator = plant->plant().integrator();
+
+    SimConfig sim;
+    sim.dt_s = s.sim.dt_s;
+    sim.duration_s = s.sim.duration_s;
+    sim.seed = c.seed;
+    const long long steps = step_count(sim, *reference);
+    sim.decimation = s.sim.decimation > 0 ? s.sim.decimation
+                                          : static_cast<int>(std::max(1LL, steps / kTraceRows));
+    sim.input_samples = opt.timing ? s.timing.samples : 0;
+    MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, steps));
+
+    const auto t0 = std::chrono::steady_clock::now();
+    Trace trace = simulate(*plant, *controller, *reference, sim, &metrics);
+    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    run.steps = trace.steps;
+    run.status = trace.diverged ? "diverged" : "ok";
+    run.diverged_at_s = trace.diverged_at_s;
+    run.metrics = metrics.finish();
+
+    if (!opt.traces_dir.empty()) {
+      const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (file_stem(c.id) + ".csv");
+      std::ofstream os(path);
+      trace.write_csv(os);
+      if (!os) throw std::runtime_error("cannot write the trace " + path.string());
+    }
+    out.inputs = std::move(trace.inputs);
+    out.model = plant->nominal();
+  } catch (const std::exception& e) {
+    run.status = "error";
+    run.error = e.what();
+  }
+  return out;
+}
+
+report::Timing to_report(const TimingResult& t) {
+  return {t.samples, t.min_ns, t.p50_ns, t.p90_ns, t.p99_ns, t.p999_ns, t.max_ns, t.mean_ns,
+          t.batch_mean_ns, t.budget_ns, t.meets_budget, t.max_rate_hz, t.clock_overhead_ns,
+          t.clock_resolution_ns};
+}
+
+}  // namespace
+
+std::string file_stem(const std::string& id) {
+  std::string out;
+  for (char ch : id) {
+    if (ch == '/') {
+      out += "__";
+    } else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.') {
+      out += ch;
+    } else {
+      out += '_';
+    }
+  }
+  return out;
+}
+
+report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions& opt, Progress& progress) {
+  const std::vector<Case> cases = expand_cases(s, opt.filter);
+  if (!opt.traces_dir.empty()) std::filesystem::create_directories(opt.traces_dir);
+  std::vector<CaseOutput> outputs(cases.size());
+
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = std::min<unsigned>(opt.threads ? opt.threads : hw, static_cast<unsigned>(cases.size()));
+  progress.phase("simulating", cases.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < cases.size(); i = next++) {
+      outputs[i] = run_case(s, cases[i], reg, opt);
+      progress.done(cases[i].id, outputs[i].run.status, outputs[i].run.wall_s);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+
+  if (opt.timing) {
+    // One case at a time, nothing else running: the measurement is not disturbed by the suite.
+    const StepClock clock = StepClock::calibrate();
+    std::size_t timed = 0;
+    for (const auto& o : outputs) timed += !o.inputs.empty();
+    progress.phase("timing", timed);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      CaseOutput& o = outputs[i];
+      if (o.inputs.empty()) continue;
+      const auto t0 = std::chrono::steady_clock::now();
+      auto fresh = reg.controllers.create(o.run.controller, effective_params(s.controllers[cases[i].controller], opt.full));
+      o.run.timing = to_report(time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock));
+      progress.done(cases[i].id, "timed", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    progress.finish();
+  }
+
+  report::Report r;
+  r.context = report::build_context();
+  r.suite = s.as_given;
+  r.suite["as_run"] = {{"source", s.source}, {"full", opt.full}, {"filter", opt.filter},
+                       {"threads", threads}, {"cases", cases.size()}};
+  for (auto& o : outputs) r.runs.push_back(std::move(o.run));
+  return r;
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// Runs a suite: every case's simulation on a pool of threads (bit-identical whatever the
+/// count: a case depends only on its configuration and seed), then every case's timing on
+/// one thread with nothing else running.
+
+#include <string>
+
+#include "bench/progress.hpp"
+#include "bench/suite.hpp"
+#include "reports/report.hpp"
+
+namespace ctrlbench {
+
+struct RunOptions {
+  unsigned threads = 0;    ///< 0: the machine's cores
+  std::string filter;      ///< regex on case ids
+  std::string traces_dir;  ///< write each case's trace as CSV here (empty: none)
+  bool full = false;       ///< ignore the suite's `shortened` params
+  bool timing = true;      ///< replay timing after the simulations
+};
+
+report::Report run_suite(const Suite& suite, const Registries& registries, const RunOptions& options,
+                         Progress& progress);
+
+/// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name.
+std::string file_stem(const std::string& id);
+
+}  // namespace ctrlbench

@@ -1,0 +1,238 @@
+#include "bench/suite.hpp"
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace ctrlbench {
+namespace {
+
+// Errors carry the source and the key path: "suites/x.json: sim.dt_s: ...".
+[[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& what) {
+  throw ConfigError(source + ": " + (path.empty() ? "" : path + ": ") + what);
+}
+
+std::string kind_of(const nlohmann::json& v) { return std::string(v.type_name()) + " " + v.dump(); }
+
+void check_keys(const nlohmann::json& obj, const std::vector<std::string>& allowed, const std::string& source,
+                const std::string& path) {
+  if (!obj.is_object()) fail(source, path, "expected an object, got " + kind_of(obj));
+  for (const auto& [key, value] : obj.items()) {
+    bool ok = false;
+    for (const auto& a : allowed) ok = ok || a == key;
+    if (!ok) {
+      std::string known;
+      for (const auto& a : allowed) known += (known.empty() ? "" : ", ") + a;
+      fail(source, path.empty() ? key : path + "." + key, "unknown key; expected one of " + known);
+    }
+  }
+}
+
+std::string string_at(const nlohmann::json& obj, const char* key, const std::string& source,
+                      const std::string& path, bool required) {
+  if (!obj.contains(key)) {
+    if (required) fail(source, path + "." + key, "missing; expected a string");
+    return {};
+  }
+  const auto& v = obj.at(key);
+  if (!v.is_string()) fail(source, path + "." + key, "expected a string, got " + kind_of(v));
+  return v.get<std::string>();
+}
+
+// Validates a block of scalar settings with the same machinery as controller parameters.
+ParamValues settings(const ParamSpecs& specs, const nlohmann::json& j, const std::string& source,
+                     const std::string& path) {
+  try {
+    return validate_params(specs, j, path);
+  } catch (const ConfigError& e) {
+    throw ConfigError(source + ": " + e.what());
+  }
+}
+
+template <class R>
+std::vector<ComponentSpec> components(const nlohmann::json& j, const char* key, const R& registry,
+                                      const std::string& source, bool full_check) {
+  if (!j.contains(key)) fail(source, key, "missing; expected a list of {\"name\": ..., \"params\": {...}}");
+  const auto& list = j.at(key);
+  if (!list.is_array()) fail(source, key, "expected a list, got " + kind_of(list));
+  std::vector<ComponentSpec> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = std::string(key) + "[" + std::to_string(i) + "]";
+    const auto& e = list[i];
+    if (e.is_string()) {  // shorthand: just the name
+      out.push_back({e.get<std::string>(), nlohmann::json::object(), "", nlohmann::json::object()});
+    } else {
+      check_keys(e, {"name", "params", "label", "shortened"}, source, path);
+      ComponentSpec c;
+      c.name = string_at(e, "name", source, path, true);
+      c.label = string_at(e, "label", source, path, false);
+      if (c.label.find('/') != std::string::npos) {
+        fail(source, path + ".label", "\"" + c.label + "\" contains '/', which separates the parts of a case id");
+      }
+      for (const char* obj : {"params", "shortened"}) {
+        if (!e.contains(obj)) continue;
+        if (!e.at(obj).is_object()) fail(source, path + "." + obj, "expected an object, got " + kind_of(e.at(obj)));
+      }
+      c.params = e.value("params", nlohmann::json::object());
+      c.shortened = e.value("shortened", nlohmann::json::object());
+      out.push_back(std::move(c));
+    }
+    const ComponentSpec& c = out.back();
+    try {
+      const auto& entry = registry.get(c.name);
+      if (full_check) {
+        validate_params(entry.specs, effective_params(c, true), c.name);
+        validate_params(entry.specs, effective_params(c, false), c.name);
+      }
+    } catch (const ConfigError& err) {
+      fail(source, path, err.what());
+    }
+  }
+  if (out.empty()) fail(source, key, "empty list: nothing to run");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!seen.insert(out[i].display()).second) {
+      fail(source, std::string(key) + "[" + std::to_string(i) + "]",
+           "\"" + out[i].display() + "\" appears twice; give one a \"label\"");
+    }
+  }
+  return out;
+}
+
+std::size_t find_display(const std::vector<ComponentSpec>& list, const std::string& name, const std::string& source,
+                         const std::string& path) {
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (list[i].display() == name) return i;
+  }
+  std::string known;
+  for (const auto& c : list) known += (known.empty() ? "" : ", ") + c.display();
+  fail(source, path, "\"" + name + "\" is not in the suite; known: " + known);
+}
+
+}  // namespace
+
+nlohmann::json effective_params(const ComponentSpec& spec, bool full) {
+  nlohmann::json p = spec.params.is_object() ? spec.params : nlohmann::json::object();
+  if (!full) {
+    for (const auto& [k, v] : spec.shortened.items()) p[k] = v;
+  }
+  return p;
+}
+
+Suite parse_suite(const nlohmann::json& j, const std::string& source, const Registries& reg) {
+  check_keys(j, {"name", "description", "controllers", "plants", "references", "sim", "timing", "budget", "cases"},
+             source, "");
+  Suite s;
+  s.source = source;
+  s.as_given = j;
+  s.name = string_at(j, "name", source, "", true);
+  s.controllers = components(j, "controllers", reg.controllers, source, true);
+  // A plant's integrator may come from sim.integrator: checked once that is known.
+  s.plants = components(j, "plants", reg.plants, source, true);
+  s.references = components(j, "references", reg.references, source, true);
+
+  const ParamSpecs sim_specs = {
+      ParamSpec::number("dt_s", 1e-8, "s", Range::positive(), "control period"),
+      ParamSpec::number("duration_s", 0.0, "s", Range::non_negative(), "run length (0: the reference's own)"),
+      ParamSpec::choice("integrator", "", {"", "auto", "exact", "odeint_dopri5", "odeint_rosenbrock4"},
+                        "plant integrator for every plant that sets none"),
+      ParamSpec::integer("decimation", 0, Range::closed(0, 1e9), "trace rows: one every N steps (0: auto)"),
+  };
+  nlohmann::json sim = j.value("sim", nlohmann::json::object());
+  if (!sim.is_object()) fail(source, "sim", "expected an object, got " + kind_of(sim));
+  nlohmann::json seeds = sim.contains("seeds") ? sim.at("seeds") : nlohmann::json::array({0});
+  sim.erase("seeds");
+  const ParamValues sv = settings(sim_specs, sim, source, "sim");
+  s.sim.dt_s = sv.number("dt_s");
+  s.sim.duration_s = sv.number("duration_s");
+  s.sim.integrator = sv.choice("integrator");
+  s.sim.decimation = static_cast<int>(sv.integer("decimation"));
+  if (!seeds.is_array() || seeds.empty()) fail(source, "sim.seeds", "expected a non-empty list of integers");
+  s.sim.seeds.clear();
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    if (!seeds[i].is_number_unsigned()) {
+      fail(source, "sim.seeds[" + std::to_string(i) + "]", "expected a non-negative integer, got " + kind_of(seeds[i]));
+    }
+    s.sim.seeds.push_back(seeds[i].get<std::uint64_t>());
+  }
+
+  const ParamValues tv = settings(
+      {ParamSpec::integer("samples", 20000, Range::closed(1, 1e8), "timed steps per case"),
+       ParamSpec::integer("warmup", 2000, Range::closed(0, 1e8), "untimed steps first")},
+      j.value("timing", nlohmann::json::object()), source, "timing");
+  s.timing.samples = static_cast<std::size_t>(tv.integer("samples"));
+  s.timing.warmup = static_cast<std::size_t>(tv.integer("warmup"));
+  const ParamValues bv = settings(
+      {ParamSpec::number("rate_hz", 1e5, "Hz", Range::positive(), "target control rate"),
+       ParamSpec::number("fraction", 0.2, "", Range::open(0.0, 1.0 + 1e-12), "share of the period for step()")},
+      j.value("budget", nlohmann::json::object()), source, "budget");
+  s.budget.rate_hz = bv.number("rate_hz");
+  s.budget.fraction = bv.number("fraction");
+
+  if (j.contains("cases")) {
+    const auto& cases = j.at("cases");
+    if (!cases.is_array()) fail(source, "cases", "expected a list, got " + kind_of(cases));
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const std::string path = "cases[" + std::to_string(i) + "]";
+      check_keys(cases[i], {"controller", "plant", "reference"}, source, path);
+      s.cases.push_back({find_display(s.controllers, string_at(cases[i], "controller", source, path, true), source, path + ".controller"),
+                         find_display(s.plants, string_at(cases[i], "plant", source, path, true), source, path + ".plant"),
+                         find_display(s.references, string_at(cases[i], "reference", source, path, true), source, path + ".reference")});
+    }
+    if (s.cases.empty()) fail(source, "cases", "empty list: nothing to run");
+  }
+  return s;
+}
+
+Suite load_suite(const std::string& path, const Registries& reg) {
+  std::ifstream is(path);
+  if (!is) throw ConfigError(path + ": cannot open the suite file");
+  std::stringstream text;
+  text << is.rdbuf();
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann's message carries the line and column: "parse error at line 3, column 5: ...".
+    std::string what = e.what();
+    const auto at = what.find("parse error");
+    throw ConfigError(path + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at)));
+  }
+  return parse_suite(j, path, reg);
+}
+
+std::vector<Case> expand_cases(const Suite& s, const std::string& filter) {
+  std::vector<Suite::Triple> triples = s.cases;
+  if (triples.empty()) {
+    for (std::size_t r = 0; r < s.references.size(); ++r) {
+      for (std::size_t p = 0; p < s.plants.size(); ++p) {
+        for (std::size_t c = 0; c < s.controllers.size(); ++c) triples.push_back({c, p, r});
+      }
+    }
+  }
+  std::regex re;
+  try {
+    re = std::regex(filter.empty() ? std::string(".*") : filter, std::regex::ECMAScript);
+  } catch (const std::regex_error& e) {
+    throw ConfigError("--filter \"" + filter + "\": not a valid regular expression (" + e.what() + ")");
+  }
+  std::vector<Case> out;
+  for (const auto& t : triples) {
+    for (std::uint64_t seed : s.sim.seeds) {
+      std::string id = s.controllers[t.controller].display() + "/" + s.plants[t.plant].display() + "/" +
+                       s.references[t.reference].display();
+      if (s.sim.seeds.size() > 1) {
+        id += '/';
+        id += std::to_string(seed);  // appended in two steps: GCC 12 warns (-Wrestrict) on "/" + string
+      }
+      if (std::regex_search(id, re)) out.push_back({id, t.controller, t.plant, t.reference, seed});
+    }
+  }
+  if (out.empty()) {
+    throw ConfigError(s.source + ": no case to run" + (filter.empty() ? "" : " matches --filter \"" + filter + "\""));
+  }
+  return out;
+}
+
+}  // namespace ctrlbench

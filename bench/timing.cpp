@@ -1,0 +1,128 @@
+#include "bench/timing.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#if defined(__x86_64__)
+#include <x86intrin.h>
+#endif
+
+namespace ctrlbench {
+namespace {
+
+using Steady = std::chrono::steady_clock;
+
+// Keeps the compiler from discarding the controller's output.
+volatile double g_sink = 0.0;
+
+}  // namespace
+
+std::uint64_t StepClock::start() const noexcept {
+#if defined(__x86_64__)
+  _mm_lfence();  // earlier instructions finish before the stamp
+  const std::uint64_t t = __rdtsc();
+  _mm_lfence();  // and later ones do not start before it
+  return t;
+#else
+  return static_cast<std::uint64_t>(Steady::now().time_since_epoch().count());
+#endif
+}
+
+std::uint64_t StepClock::stop() const noexcept {
+#if defined(__x86_64__)
+  unsigned aux = 0;
+  const std::uint64_t t = __rdtscp(&aux);  // waits for the timed code to finish
+  _mm_lfence();
+  return t;
+#else
+  return static_cast<std::uint64_t>(Steady::now().time_since_epoch().count());
+#endif
+}
+
+StepClock StepClock::calibrate() {
+  StepClock c;
+  const auto t0 = Steady::now();
+  const std::uint64_t k0 = c.start();
+  while (Steady::now() - t0 < std::chrono::milliseconds(20)) {
+  }
+  const std::uint64_t k1 = c.stop();
+  const double ns = std::chrono::duration<double, std::nano>(Steady::now() - t0).count();
+  c.ns_per_tick_ = ns / static_cast<double>(k1 - k0);
+  // The clock's own cost: the median of back-to-back start/stop pairs.
+  std::vector<double> pairs(2001);
+  for (double& p : pairs) {
+    const std::uint64_t a = c.start();
+    const std::uint64_t b = c.stop();
+    p = static_cast<double>(b - a);
+  }
+  double finest = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 2000; ++i) {
+    const std::uint64_t a = c.start();
+    std::uint64_t b = c.start();
+    while (b == a) b = c.start();
+    finest = std::min(finest, static_cast<double>(b - a));
+  }
+  c.resolution_ns_ = finest * c.ns_per_tick_;
+  std::nth_element(pairs.begin(), pairs.begin() + 1000, pairs.end());
+  c.overhead_ticks_ = pairs[1000];
+  return c;
+}
+
+double quantile(const std::vector<double>& sorted, double q) noexcept {
+  if (sorted.empty()) return 0.0;
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return sorted[std::min(sorted.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+TimingResult time_steps(Controller& controller, const NominalModel& model, double Ts,
+                        const std::vector<Sample>& inputs, const TimingConfig& config,
+                        const Budget& budget, const StepClock& clock) {
+  TimingResult r;
+  r.budget_ns = budget.ns();
+  r.clock_overhead_ns = clock.ns(static_cast<std::uint64_t>(clock.overhead_ticks()));
+  r.clock_resolution_ns = clock.resolution_ns();
+  if (inputs.empty()) return r;
+  const std::size_t n = std::min(config.samples, inputs.size());
+
+  // Warm-up: caches and branch predictors, then back to the recorded run's initial state.
+  controller.reset(model, Ts);
+  double sink = 0.0;
+  for (std::size_t i = 0; i < std::min(config.warmup, inputs.size()); ++i) sink += controller.step(inputs[i]);
+
+  std::vector<double> ns(n);
+  controller.reset(model, Ts);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t a = clock.start();
+    sink += controller.step(inputs[i]);
+    const std::uint64_t b = clock.stop();
+    ns[i] = clock.ns(static_cast<std::uint64_t>(
+        std::max(0.0, static_cast<double>(b - a) - clock.overhead_ticks())));
+  }
+
+  controller.reset(model, Ts);
+  const std::uint64_t a = clock.start();
+  for (std::size_t i = 0; i < n; ++i) sink += controller.step(inputs[i]);
+  const std::uint64_t b = clock.stop();
+  g_sink = sink;
+
+  r.samples = n;
+  r.batch_mean_ns = clock.ns(b - a) / static_cast<double>(n);
+  r.mean_ns = std::accumulate(ns.begin(), ns.end(), 0.0) / static_cast<double>(n);
+  std::sort(ns.begin(), ns.end());
+  r.min_ns = ns.front();
+  r.p50_ns = quantile(ns, 0.5);
+  r.p90_ns = quantile(ns, 0.9);
+  r.p99_ns = quantile(ns, 0.99);
+  r.p999_ns = quantile(ns, 0.999);
+  r.max_ns = ns.back();
+  r.meets_budget = r.p999_ns <= r.budget_ns;
+  // The p99.9 fills the budget's fraction of a period at this rate; a step timed as 0 (below
+  // the clock's resolution) is counted as 1 ns.
+  r.max_rate_hz = budget.fraction / (std::max(r.p999_ns, 1.0) * 1e-9);
+  return r;
+}
+
+}  // namespace ctrlbench

@@ -1,0 +1,1 @@
+target_sources(ctrlbench_framework PRIVATE context.cpp report.cpp summary.cpp)

@@ -1,0 +1,141 @@
+#include "reports/report.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace ctrlbench::report {
+namespace {
+
+// NaN and infinities have no JSON form: written as null, read back as NaN.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+double number(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
+nlohmann::json timing_json(const Timing& t) {
+  return {{"samples", t.samples},     {"min_ns", t.min_ns},         {"p50_ns", t.p50_ns},
+          {"p90_ns", t.p90_ns},       {"p99_ns", t.p99_ns},         {"p999_ns", t.p999_ns},
+          {"max_ns", t.max_ns},       {"mean_ns", t.mean_ns},       {"batch_mean_ns", t.batch_mean_ns},
+          {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
+          {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns}};
+}
+
+Timing timing_from(const nlohmann::json& j) {
+  Timing t;
+  t.samples = j.at("samples").get<std::size_t>();
+  t.min_ns = number(j.at("min_ns"));
+  t.p50_ns = number(j.at("p50_ns"));
+  t.p90_ns = number(j.at("p90_ns"));
+  t.p99_ns = number(j.at("p99_ns"));
+  t.p999_ns = number(j.at("p999_ns"));
+  t.max_ns = number(j.at("max_ns"));
+  t.mean_ns = number(j.at("mean_ns"));
+  t.batch_mean_ns = number(j.at("batch_mean_ns"));
+  t.budget_ns = number(j.at("budget_ns"));
+  t.meets_budget = j.at("meets_budget").get<bool>();
+  t.max_rate_hz = number(j.at("max_rate_hz"));
+  t.clock_overhead_ns = number(j.value("clock_overhead_ns", nlohmann::json(0.0)));
+  t.clock_resolution_ns = number(j.value("clock_resolution_ns", nlohmann::json(0.0)));
+  return t;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Report& r) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Run& run : r.runs) {
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& [k, v] : run.metrics) metrics[k] = number(v);
+    nlohmann::json j = {{"id", run.id},
+                        {"controller", run.controller},
+                        {"plant", run.plant},
+                        {"reference", run.reference},
+                        {"params", run.params},
+                        {"seed", run.seed},
+                        {"dt_s", run.dt_s},
+                        {"status", run.status},
+                        {"integrator", run.integrator},
+                        {"metrics", metrics},
+                        {"sim", {{"steps", run.steps}, {"wall_s", run.wall_s}}}};
+    if (!run.error.empty()) j["error"] = run.error;
+    if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
+    if (run.timing) j["timing"] = timing_json(*run.timing);
+    runs.push_back(std::move(j));
+  }
+  return {{"schema", kSchema}, {"schema_version", kSchemaVersion}, {"context", r.context},
+          {"suite", r.suite},  {"runs", runs}};
+}
+
+Report from_json(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object() || j.value("schema", std::string()) != kSchema) {
+    throw std::runtime_error(source + ": not a ctrlbench report (expected \"schema\": \"" + kSchema + "\")");
+  }
+  const int version = j.value("schema_version", -1);
+  if (version != kSchemaVersion) {
+    throw std::runtime_error(source + ": schema_version " + std::to_string(version) +
+                             ", this ctrlbench reads version " + std::to_string(kSchemaVersion));
+  }
+  try {
+    Report r;
+    r.context = j.at("context");
+    r.suite = j.at("suite");
+    for (const auto& rj : j.at("runs")) {
+      Run run;
+      run.id = rj.at("id").get<std::string>();
+      run.controller = rj.at("controller").get<std::string>();
+      run.plant = rj.at("plant").get<std::string>();
+      run.reference = rj.at("reference").get<std::string>();
+      run.params = rj.at("params");
+      run.seed = rj.at("seed").get<std::uint64_t>();
+      run.dt_s = rj.at("dt_s").get<double>();
+      run.status = rj.at("status").get<std::string>();
+      run.error = rj.value("error", std::string());
+      run.integrator = rj.value("integrator", std::string());
+      for (const auto& [k, v] : rj.at("metrics").items()) run.metrics[k] = number(v);
+      if (rj.contains("timing")) run.timing = timing_from(rj.at("timing"));
+      run.steps = rj.at("sim").at("steps").get<long long>();
+      run.wall_s = rj.at("sim").at("wall_s").get<double>();
+      run.diverged_at_s = rj.value("diverged_at_s", 0.0);
+      r.runs.push_back(std::move(run));
+    }
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(source + ": malformed report: " + e.what());
+  }
+}
+
+void write_atomically(const Report& r, const std::filesystem::path& path) {
+  const std::string text = to_json(r).dump(2) + "\n";
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+    os << text;
+    os.flush();
+    if (!os) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+Report read_report(const std::filesystem::path& path) {
+  std::ifstream is(path);
+  if (!is) throw std::runtime_error(path.string() + ": cannot open");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(is);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  return from_json(j, path.string());
+}
+
+}  // namespace ctrlbench::report

@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// The report model and its JSON form (schema "ctrlbench-report", version 1). Reports know
+/// this model, not the simulation that filled it.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace ctrlbench::report {
+
+inline constexpr const char* kSchema = "ctrlbench-report";
+inline constexpr int kSchemaVersion = 1;
+
+/// Per-step compute time of one run's controller, ns (design.md §8).
+struct Timing {
+  std::size_t samples = 0;
+  double min_ns = 0, p50_ns = 0, p90_ns = 0, p99_ns = 0, p999_ns = 0, max_ns = 0, mean_ns = 0;
+  double batch_mean_ns = 0, budget_ns = 0;
+  bool meets_budget = false;
+  double max_rate_hz = 0;
+  double clock_overhead_ns = 0;
+  double clock_resolution_ns = 0;
+};
+
+struct Run {
+  std::string id;          ///< controller/plant/reference[/seed], labels where given
+  std::string controller;  ///< registered names
+  std::string plant;
+  std::string reference;
+  nlohmann::json params;   ///< {"controller": {...}, "plant": {...}, "reference": {...}}, resolved
+  std::uint64_t seed = 0;
+  double dt_s = 0;
+  std::string status;      ///< ok | diverged | error | crashed | timeout
+  std::string error;       ///< the message, for status error
+  std::string integrator;  ///< the plant's, resolved
+  std::map<std::string, double> metrics;  ///< absent: does not apply; NaN (null): no value
+  std::optional<Timing> timing;
+  long long steps = 0;
+  double wall_s = 0;
+  double diverged_at_s = 0;
+};
+
+struct Report {
+  nlohmann::json context;  ///< date, host, cpu, cores, compiler, flags, build_type, version, git_sha
+  nlohmann::json suite;    ///< as run
+  std::vector<Run> runs;
+};
+
+nlohmann::json to_json(const Report& r);
+/// Throws std::runtime_error naming `source` for another schema, another schema_version or a
+/// missing key.
+Report from_json(const nlohmann::json& j, const std::string& source);
+
+/// Writes `r` to a temporary file beside `path` and renames it over `path`: a failure leaves
+/// either the old file or none, never half a report.
+void write_atomically(const Report& r, const std::filesystem::path& path);
+Report read_report(const std::filesystem::path& path);
+
+}  // namespace ctrlbench::report
