@@ -151,7 +151,9 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
   if (!seeds.is_array() || seeds.empty()) fail(source, "sim.seeds", "expected a non-empty list of integers");
   s.sim.seeds.clear();
   for (std::size_t i = 0; i < seeds.size(); ++i) {
-    if (!seeds[i].is_number_unsigned()) {
+    const bool non_negative = seeds[i].is_number_unsigned() ||
+                              (seeds[i].is_number_integer() && seeds[i].get<long long>() >= 0);
+    if (!non_negative) {
       fail(source, "sim.seeds[" + std::to_string(i) + "]", "expected a non-negative integer, got " + kind_of(seeds[i]));
     }
     s.sim.seeds.push_back(seeds[i].get<std::uint64_t>());
@@ -159,10 +161,13 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
 
   const ParamValues tv = settings(
       {ParamSpec::integer("samples", 20000, Range::closed(1, 1e8), "timed steps per case"),
-       ParamSpec::integer("warmup", 2000, Range::closed(0, 1e8), "untimed steps first")},
+       ParamSpec::integer("warmup", 2000, Range::closed(0, 1e8), "untimed steps first"),
+       ParamSpec::integer("repetitions", 3, Range::closed(1, 1000),
+                          "timed replays; quantiles from the least disturbed (lowest p99.9)")},
       j.value("timing", nlohmann::json::object()), source, "timing");
   s.timing.samples = static_cast<std::size_t>(tv.integer("samples"));
   s.timing.warmup = static_cast<std::size_t>(tv.integer("warmup"));
+  s.timing.repetitions = static_cast<std::size_t>(tv.integer("repetitions"));
   const ParamValues bv = settings(
       {ParamSpec::number("rate_hz", 1e5, "Hz", Range::positive(), "target control rate"),
        ParamSpec::number("fraction", 0.2, "", Range::open(0.0, 1.0 + 1e-12), "share of the period for step()")},

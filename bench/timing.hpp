@@ -16,6 +16,10 @@ namespace ctrlbench {
 struct TimingConfig {
   std::size_t samples = 20000;  ///< timed steps (the run records this many inputs)
   std::size_t warmup = 2000;    ///< untimed steps first
+  /// Whole timed replays. Interference from outside (interrupts, a shared host) only adds
+  /// time, so the quantiles come from the replay with the lowest p99.9: the one closest to
+  /// an undisturbed core. The worst replay's p99.9 is reported beside it.
+  std::size_t repetitions = 3;
 };
 
 /// A target control rate and the fraction of its period the controller may use.
@@ -34,6 +38,8 @@ struct TimingResult {
   double max_rate_hz = 0;        ///< the rate whose budget fraction the p99.9 just fills
   double clock_overhead_ns = 0;  ///< subtracted from every sample
   double clock_resolution_ns = 0;  ///< smallest step of the clock: samples are multiples of it
+  std::size_t repetitions = 0;
+  double p999_ns_worst_repetition = 0;
 };
 
 /// The time-stamp counter (x86-64; steady_clock elsewhere), calibrated against steady_clock,

@@ -22,7 +22,8 @@ nlohmann::json timing_json(const Timing& t) {
           {"p90_ns", t.p90_ns},       {"p99_ns", t.p99_ns},         {"p999_ns", t.p999_ns},
           {"max_ns", t.max_ns},       {"mean_ns", t.mean_ns},       {"batch_mean_ns", t.batch_mean_ns},
           {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
-          {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns}};
+          {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns},
+          {"repetitions", t.repetitions}, {"p999_ns_worst_repetition", t.p999_ns_worst_repetition}};
 }
 
 Timing timing_from(const nlohmann::json& j) {
@@ -41,6 +42,8 @@ Timing timing_from(const nlohmann::json& j) {
   t.max_rate_hz = number(j.at("max_rate_hz"));
   t.clock_overhead_ns = number(j.value("clock_overhead_ns", nlohmann::json(0.0)));
   t.clock_resolution_ns = number(j.value("clock_resolution_ns", nlohmann::json(0.0)));
+  t.repetitions = j.value("repetitions", std::size_t{0});
+  t.p999_ns_worst_repetition = number(j.value("p999_ns_worst_repetition", nlohmann::json(0.0)));
   return t;
 }
 

@@ -26,6 +26,8 @@ struct Timing {
   double max_rate_hz = 0;
   double clock_overhead_ns = 0;
   double clock_resolution_ns = 0;
+  std::size_t repetitions = 0;
+  double p999_ns_worst_repetition = 0;
 };
 
 struct Run {

@@ -1,0 +1,115 @@
+// The ctrlbench command as a user runs it: exit codes, messages, no half reports.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "reports/report.hpp"
+
+namespace {
+
+using ::testing::AllOf;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(CTRLBENCH_EXE) + " " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  const int status = pipe ? pclose(pipe) : -1;
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ctrlbench_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  std::string report() const { return (dir_ / "report.json").string(); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, VersionAndHelp) {
+  EXPECT_EQ(run("--version").code, 0);
+  const Result help = run("run --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_THAT(help.output, AllOf(HasSubstr("--threads"), HasSubstr("--filter"), HasSubstr("--full"), HasSubstr("li2014")));
+}
+
+TEST_F(Cli, BadSuitesExitWith2AndWriteNoReport) {
+  const std::string cases[][2] = {
+      {"{\"name\": \"x\", \"controllers\": [\"pid\",]}", "line 1"},
+      {"{\"name\": \"x\", \"controllers\": [\"pid\"], \"plants\": [\"li2014\"], \"references\": [\"step_1um\"], \"speed\": 1}",
+       "speed: unknown key"},
+      {"{\"name\": \"x\", \"controllers\": [\"pdi\"], \"plants\": [\"li2014\"], \"references\": [\"step_1um\"]}",
+       "unknown controller 'pdi'; known: tsm_smdo, tsm, bl_smc, pid"},
+      {"{\"name\": \"x\", \"controllers\": [\"pid\"], \"plants\": [\"li2014\"], \"references\": [], \"sim\": {}}",
+       "references: empty list"},
+      {"{\"name\": \"x\", \"controllers\": [\"pid\"], \"plants\": [\"li2014\"], \"references\": [\"step_1um\"], "
+       "\"sim\": {\"dt_s\": \"fast\"}}",
+       "sim.dt_s: expected a number in s"},
+  };
+  int i = 0;
+  for (const auto& [text, message] : cases) {
+    const std::string suite = write("bad" + std::to_string(i++) + ".json", text);
+    const Result r = run("run " + suite + " -o " + report());
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_THAT(r.output, AllOf(HasSubstr(suite), HasSubstr(message)));
+    EXPECT_FALSE(fs::exists(report()));
+  }
+  const Result missing = run("run no_such_suite -o " + report());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_THAT(missing.output, HasSubstr("built-in: "));
+  const Result filter = run("run --filter nothing_matches -o " + report());
+  EXPECT_EQ(filter.code, 2);
+  EXPECT_THAT(filter.output, HasSubstr("no case to run"));
+  EXPECT_FALSE(fs::exists(report()));
+}
+
+TEST_F(Cli, RunsASuiteWritesTheReportAndTraces) {
+  const std::string suite = write("ok.json", R"({"name": "ok", "controllers": ["pid", "bl_smc"], "plants": ["li2014"],
+      "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 2e-4}, "timing": {"samples": 500, "warmup": 50}})");
+  const Result r = run("run " + suite + " --threads 2 -o " + report() + " --traces " + (dir_ / "traces").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, AllOf(HasSubstr("step_1um"), HasSubstr("pid/li2014"), HasSubstr("[2/2]")));
+  const auto rep = ctrlbench::report::read_report(report());
+  ASSERT_EQ(rep.runs.size(), 2u);
+  EXPECT_EQ(rep.runs[0].status, "ok");
+  EXPECT_TRUE(fs::exists(dir_ / "traces" / "pid__li2014__step_1um.csv"));
+}
+
+TEST_F(Cli, ListsSuitesAndParameters) {
+  const Result suites = run("list suites");
+  EXPECT_EQ(suites.code, 0);
+  EXPECT_THAT(suites.output, AllOf(HasSubstr("li2014"), HasSubstr("reproduction")));
+  const Result params = run("list --params bl_smc");
+  EXPECT_THAT(params.output, AllOf(HasSubstr("phi"), HasSubstr("m/s"), HasSubstr("range (0, inf)")));
+}
+
+TEST_F(Cli, TheShippedSuiteFileParses) {
+  const Result r = run("run " + std::string(CTRLBENCH_SOURCE_DIR) + "/suites/li2014.json --filter nothing -o " + report());
+  EXPECT_THAT(r.output, HasSubstr("suites/li2014.json: no case to run"));  // parsed, valid, filtered to nothing
+}
+
+}  // namespace

@@ -1,0 +1,1 @@
+ctrlbench_test(reports_tests report_test.cpp)

@@ -1,0 +1,107 @@
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "reports/context.hpp"
+#include "reports/report.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+using ::testing::HasSubstr;
+
+Report sample() {
+  Report r;
+  r.context = build_context();
+  r.suite = {{"name", "t"}};
+  Run a;
+  a.id = "tsm_smdo/li2014/step_1um";
+  a.controller = "tsm_smdo";
+  a.plant = "li2014";
+  a.reference = "step_1um";
+  a.params = {{"controller", {{"k0", 2.5e4}}}};
+  a.seed = 7;
+  a.dt_s = 1e-8;
+  a.status = "ok";
+  a.integrator = "exact";
+  a.metrics = {{"rmse_m", 6.3e-8}, {"settling_time_s", std::nan("")}};
+  a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70};
+  a.steps = 500000;
+  a.wall_s = 0.05;
+  Run b = a;
+  b.id = "pid/li2014/step_1um";
+  b.status = "diverged";
+  b.diverged_at_s = 1e-4;
+  b.timing.reset();
+  b.metrics = {{"rmse_m", 1.0}};
+  r.runs = {a, b};
+  return r;
+}
+
+TEST(Report, RoundTripsThroughJson) {
+  const Report r = sample();
+  const nlohmann::json j = to_json(r);
+  EXPECT_EQ(j.at("schema"), "ctrlbench-report");
+  EXPECT_EQ(j.at("schema_version"), 1);
+  for (const char* key : {"date", "host", "cpu", "cores", "compiler", "flags", "build_type", "ctrlbench_version", "git_sha"}) {
+    EXPECT_TRUE(j.at("context").contains(key)) << key;
+  }
+  EXPECT_TRUE(j.at("runs")[0].at("metrics").at("settling_time_s").is_null());  // NaN has no JSON form
+  EXPECT_FALSE(j.at("runs")[1].contains("timing"));
+  const Report back = from_json(nlohmann::json::parse(j.dump()), "r.json");
+  ASSERT_EQ(back.runs.size(), 2u);
+  EXPECT_EQ(back.runs[0].id, r.runs[0].id);
+  EXPECT_EQ(back.runs[0].metrics.at("rmse_m"), 6.3e-8);
+  EXPECT_TRUE(std::isnan(back.runs[0].metrics.at("settling_time_s")));
+  EXPECT_EQ(back.runs[0].timing->p999_ns, 50);
+  EXPECT_EQ(back.runs[0].seed, 7u);
+  EXPECT_EQ(back.runs[1].status, "diverged");
+  EXPECT_EQ(back.runs[1].diverged_at_s, 1e-4);
+  EXPECT_EQ(to_json(back), j);
+}
+
+TEST(Report, SchemaVersionIsCheckedOnRead) {
+  nlohmann::json j = to_json(sample());
+  j["schema_version"] = 2;
+  try {
+    from_json(j, "new.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("new.json: schema_version 2, this ctrlbench reads version 1"));
+  }
+  EXPECT_THROW(from_json(nlohmann::json{{"schema", "other"}}, "x.json"), std::runtime_error);
+  j = to_json(sample());
+  j["runs"][0].erase("status");
+  EXPECT_THAT([&] {
+    try {
+      from_json(j, "broken.json");
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }(), HasSubstr("broken.json: malformed report"));
+}
+
+TEST(Report, WritesAtomically) {
+  const auto dir = std::filesystem::temp_directory_path() / "ctrlbench_report_test";
+  std::filesystem::remove_all(dir);
+  const auto path = dir / "sub" / "r.json";
+  write_atomically(sample(), path);
+  EXPECT_EQ(read_report(path).runs.size(), 2u);
+  // Nothing but the report is left beside it.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(path.parent_path())) files += e.is_regular_file();
+  EXPECT_EQ(files, 1);
+  // A target that cannot be written: an error, and the old report untouched.
+  const auto blocked = dir / "blocked";
+  std::filesystem::create_directories(blocked / "r.json");  // a directory where the file should go
+  EXPECT_ANY_THROW(write_atomically(sample(), blocked / "r.json"));
+  EXPECT_TRUE(std::filesystem::is_directory(blocked / "r.json"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ctrlbench::report
