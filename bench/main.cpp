@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,7 @@
 #include "bench/hysteresis_loop.hpp"
 #include "bench/runner.hpp"
 #include "core/build_info.hpp"
+#include "reports/reproduction.hpp"
 #include "reports/summary.hpp"
 
 namespace {
@@ -133,6 +135,12 @@ int main(int argc, char** argv) {
                                                  "of the suite's shortened ones");
   run->add_flag("--no-timing", run_args.no_timing, "skip the per-step timing phase");
 
+  std::string repro_in, repro_out = "docs/reproduction.md";
+  auto* reproduce = app.add_subcommand("reproduce", "write docs/reproduction.md from a report of the `reproduction` "
+                                                    "suite: the paper's Tables 3 and 4 beside ctrlbench's numbers");
+  reproduce->add_option("report", repro_in, "report of `ctrlbench run reproduction`")->required();
+  reproduce->add_option("-o,--output", repro_out, "markdown file")->capture_default_str();
+
   auto* list = app.add_subcommand("list", "list registered controllers, plants, references and built-in suites");
   std::string what = "all";
   std::string params_of;
@@ -177,6 +185,23 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*demo) return run_demo(reg, plant_name, amplitude_v, dt_s, csv);
+    if (*reproduce) {
+      report::Report r;
+      try {
+        r = report::read_report(repro_in);
+      } catch (const std::runtime_error& e) {
+        throw ConfigError(e.what());
+      }
+      std::ostringstream text;
+      report::write_reproduction(text, r, repro_in);
+      const std::filesystem::path out(repro_out);
+      if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+      std::ofstream os(out);
+      os << text.str();
+      if (!os) throw ConfigError("-o: cannot write " + repro_out);
+      std::cout << "wrote " << repro_out << "\n";
+      return 0;
+    }
     return run_command(reg, run_args);
   } catch (const ConfigError& e) {
     std::cerr << "ctrlbench: " << e.what() << "\n";
