@@ -44,19 +44,16 @@ double metric(const Run* run, const char* key) {
   return it == run->metrics.end() ? std::nan("") : it->second;
 }
 
-std::string fmt(double v, const char* f, double scale = 1.0) {
-  if (!std::isfinite(v)) return "does not settle";
+// `v·scale` in format `f`, or `missing` for a value that is absent or NaN.
+std::string num(double v, const char* f, double scale = 1.0, const char* missing = "–") {
+  if (!std::isfinite(v)) return missing;
   char buf[48];
   std::snprintf(buf, sizeof buf, f, v * scale);
   return buf;
 }
 
-std::string num(double v, const char* f, double scale = 1.0) {
-  if (!std::isfinite(v)) return "–";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v * scale);
-  return buf;
-}
+// A settling time: NaN means the run never stayed in the band.
+std::string settling(double v) { return num(v, "%.3f ms", 1e3, "does not settle"); }
 
 }  // namespace
 
@@ -87,8 +84,8 @@ void write_reproduction(std::ostream& os, const Report& r, const std::string& re
     const Run* b = find(r, "tsm_smdo", "li2014_literal", row.reference);
     const Run* p = find(r, "tsm_smdo_as_printed", "li2014", row.reference);
     os << "| " << row.label << " | " << num(row.settling_ms, "%.2f ms") << " | "
-       << fmt(metric(a, "settling_time_s"), "%.3f ms", 1e3) << " | " << fmt(metric(b, "settling_time_s"), "%.3f ms", 1e3)
-       << " | " << fmt(metric(p, "settling_time_s"), "%.3f ms", 1e3) << " | " << num(row.overshoot_pct, "%.2f %%")
+       << settling(metric(a, "settling_time_s")) << " | " << settling(metric(b, "settling_time_s"))
+       << " | " << settling(metric(p, "settling_time_s")) << " | " << num(row.overshoot_pct, "%.2f %%")
        << " | " << num(metric(a, "overshoot_pct"), "%.3f %%") << " | " << num(metric(b, "overshoot_pct"), "%.3f %%")
        << " | " << num(metric(p, "overshoot_pct"), "%.3f %%") << " |\n";
   }
@@ -131,7 +128,7 @@ result: the step is not reached within 5 ms. The consistent reading, e = e0 + k0
 k0·ė0 in A, is ctrlbench's `tsm_smdo` (design.md §6).
 
 **Settling time.** The paper reports 1.40 ms for 1 µm; ctrlbench's li2014 settles in
-)" << fmt(metric(step1, "settling_time_s"), "%.3f ms", 1e3)
+)" << settling(metric(step1, "settling_time_s"))
      << R"( with the same gains. With the coefficient reading the closed loop is set by k0
 (e decays like e^(−k0·t) once s = 0, and e0 with it): ln(100)/k0 = 0.184 ms. The paper's
 figure is seven times that; its settling times also fall with the step height (1.40 → 0.87

@@ -24,36 +24,32 @@ nlohmann::json minimal() {
                                    "references": ["step_1um"]})");
 }
 
-std::string error_of(const nlohmann::json& j) {
+// The ConfigError message `f` throws, or "(no error)".
+template <class F>
+std::string message_of(F f) {
   try {
-    parse_suite(j, "s.json", reg());
+    f();
   } catch (const ConfigError& e) {
     return e.what();
   }
   return "(no error)";
 }
 
+std::string error_of(const nlohmann::json& j) {
+  return message_of([&] { parse_suite(j, "s.json", reg()); });
+}
+
 TEST(Suite, MalformedJsonGivesLineAndColumn) {
   const auto path = std::filesystem::temp_directory_path() / "ctrlbench_malformed_suite.json";
   std::ofstream(path) << "{\n  \"name\": \"t\",\n  \"controllers\": [\"pid\",]\n}\n";
-  try {
-    load_suite(path.string(), reg());
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr(path.string()), HasSubstr("line 3"), HasSubstr("column")));
-  }
+  EXPECT_THAT(message_of([&] { load_suite(path.string(), reg()); }),
+              AllOf(HasSubstr(path.string()), HasSubstr("line 3"), HasSubstr("column")));
   std::filesystem::remove(path);
 }
 
 TEST(Suite, MissingFileIsNamed) {
-  EXPECT_THAT([] {
-    try {
-      load_suite("no/such/suite.json", reg());
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }(), HasSubstr("no/such/suite.json: cannot open"));
+  EXPECT_THAT(message_of([] { load_suite("no/such/suite.json", reg()); }),
+              HasSubstr("no/such/suite.json: cannot open"));
 }
 
 TEST(Suite, UnknownKeysAreNamedWithTheirPath) {
@@ -104,14 +100,8 @@ TEST(Suite, EmptyCrossProductIsAnError) {
   j["controllers"] = nlohmann::json::array();
   EXPECT_THAT(error_of(j), HasSubstr("controllers: empty list"));
   const Suite s = parse_suite(minimal(), "s.json", reg());
-  EXPECT_THAT([&] {
-    try {
-      expand_cases(s, "bl_smc");
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  }(), HasSubstr("no case to run matches --filter \"bl_smc\""));
+  EXPECT_THAT(message_of([&] { expand_cases(s, "bl_smc"); }),
+              HasSubstr("no case to run matches --filter \"bl_smc\""));
 }
 
 TEST(Suite, CasesAreTheCrossProductWithLabelsAndSeeds) {
