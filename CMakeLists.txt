@@ -45,22 +45,39 @@ endif()
 string(STRIP "${CTRLBENCH_FLAGS_STRING}" CTRLBENCH_FLAGS_STRING)
 configure_file(core/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/build_info.hpp @ONLY)
 
-# The framework: everything but the command line.
-add_library(ctrlbench_framework)
+include(GNUInstallDirs)
+
+# The framework, everything but the command line, as one shared library (libctrlbench.so):
+# the ctrlbench executable and plugins link the same copy, so a plugin's entries live in the
+# registries the executable reads.
+add_library(ctrlbench_framework SHARED)
 target_include_directories(ctrlbench_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench>)
 target_link_libraries(ctrlbench_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
   PRIVATE ctrlbench_options)
-set_target_properties(ctrlbench_framework PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Calls within the library need not go through the PLT: nothing interposes its symbols.
+target_compile_options(ctrlbench_framework PRIVATE -fno-semantic-interposition)
+set_target_properties(ctrlbench_framework PROPERTIES OUTPUT_NAME ctrlbench EXPORT_NAME framework
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# What a plugin links: ctrlbench::sdk.
+add_library(ctrlbench_sdk INTERFACE)
+target_link_libraries(ctrlbench_sdk INTERFACE ctrlbench_framework)
+set_target_properties(ctrlbench_sdk PROPERTIES EXPORT_NAME sdk)
+add_library(ctrlbench::sdk ALIAS ctrlbench_sdk)
 
 add_subdirectory(core)
 add_subdirectory(plants)
 add_subdirectory(references)
 add_subdirectory(controllers)
+add_subdirectory(plugins)
 add_subdirectory(reports)
 add_subdirectory(bench)
+
+include(cmake/install.cmake)
 
 if(CTRLBENCH_BUILD_TESTS)
   enable_testing()

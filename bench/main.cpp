@@ -1,5 +1,6 @@
 // The ctrlbench command line.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "bench/hysteresis_loop.hpp"
 #include "bench/runner.hpp"
 #include "core/build_info.hpp"
+#include "plugins/loader.hpp"
 #include "reports/reproduction.hpp"
 #include "reports/summary.hpp"
 
@@ -134,6 +136,13 @@ int main(int argc, char** argv) {
   run->add_flag("--full", run_args.options.full, "run the paper's full lengths (e.g. 100 and 1000 stairs) instead "
                                                  "of the suite's shortened ones");
   run->add_flag("--no-timing", run_args.no_timing, "skip the per-step timing phase");
+  run->add_flag("--isolate", run_args.options.isolate,
+                "run each case (and its timing) in a child process: a plugin that crashes or hangs "
+                "gives its case status crashed or timeout, and the suite goes on");
+  run->add_option("--case-timeout", run_args.options.case_timeout_s,
+                  "with --isolate: seconds a case may take before it is killed (status timeout)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   std::string repro_in, repro_out = "docs/reproduction.md";
   auto* reproduce = app.add_subcommand("reproduce", "write docs/reproduction.md from a report of the `reproduction` "
@@ -141,12 +150,20 @@ int main(int argc, char** argv) {
   reproduce->add_option("report", repro_in, "report of `ctrlbench run reproduction`")->required();
   reproduce->add_option("-o,--output", repro_out, "markdown file")->capture_default_str();
 
+  std::vector<std::string> plugins;
+  const std::string plugin_help =
+      "load controllers, plants or references from a plugin (a shared library built against the "
+      "installed ctrlbench SDK); repeatable. Every *.so in the colon-separated directories of "
+      "CTRLBENCH_PLUGIN_PATH is loaded too";
+  run->add_option("--plugin", plugins, plugin_help);
+
   auto* list = app.add_subcommand("list", "list registered controllers, plants, references and built-in suites");
   std::string what = "all";
   std::string params_of;
   list->add_option("what", what, "controllers | plants | references | suites | all")
       ->check(CLI::IsMember({"controllers", "plants", "references", "suites", "all"}))
       ->capture_default_str();
+  list->add_option("--plugin", plugins, plugin_help);
   list->add_option("--params", params_of,
                    "show the parameters of one controller, plant or reference: name, type, default, "
                    "unit, allowed range, description");
@@ -158,7 +175,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const Registries reg = builtin_registries();
+    Registries reg = builtin_registries();
+    if (const char* dirs = std::getenv("CTRLBENCH_PLUGIN_PATH")) {
+      for (const auto& path : plugins_on_path(dirs)) load_plugin(path, reg);
+    }
+    for (const auto& path : plugins) load_plugin(path, reg);
     if (*list) {
       if (!params_of.empty()) {
         if (print_params("controller", reg.controllers, params_of) ||

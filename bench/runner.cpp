@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstring>
+#include <type_traits>
 #include <filesystem>
 #include <fstream>
 #include <thread>
 
+#include "bench/child_process.hpp"
 #include "bench/simulate.hpp"
 #include "reports/context.hpp"
 
@@ -84,6 +87,66 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
   return out;
 }
 
+// A case's output as bytes for the pipe from a child: the run as JSON, then the recorded
+// inputs and the nominal model as they are in memory (same binary on both ends).
+template <class T>
+void put(std::string& out, const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+T take(const std::string& in, std::size_t& at) {
+  T v;
+  if (at + sizeof v > in.size()) throw std::runtime_error("truncated result from the case's process");
+  std::memcpy(&v, in.data() + at, sizeof v);
+  at += sizeof v;
+  return v;
+}
+
+std::string encode(const CaseOutput& o) {
+  const std::string run = report::to_json(o.run).dump();
+  std::string out;
+  put(out, run.size());
+  out += run;
+  put(out, o.inputs.size());
+  out.append(reinterpret_cast<const char*>(o.inputs.data()), o.inputs.size() * sizeof(Sample));
+  put(out, o.model);
+  return out;
+}
+
+CaseOutput decode(const std::string& in) {
+  std::size_t at = 0;
+  const auto n = take<std::size_t>(in, at);
+  if (at + n > in.size()) throw std::runtime_error("truncated result from the case's process");
+  CaseOutput o;
+  o.run = report::run_from_json(nlohmann::json::parse(in.substr(at, n)));
+  at += n;
+  o.inputs.resize(take<std::size_t>(in, at));
+  for (auto& s : o.inputs) s = take<Sample>(in, at);
+  o.model = take<NominalModel>(in, at);
+  return o;
+}
+
+// What the parent knows of a case whose process did not come back.
+void mark_lost(report::Run& run, const ChildResult& child) {
+  run.status = child.kind == ChildResult::Kind::timeout ? "timeout" : "crashed";
+  run.error = child.what;
+}
+
+CaseOutput run_case_isolated(const Suite& s, const Case& c, const Registries& reg, const RunOptions& opt) {
+  const ChildResult child = run_in_child([&] { return encode(run_case(s, c, reg, opt)); }, opt.case_timeout_s);
+  if (child.kind == ChildResult::Kind::ok) return decode(child.bytes);
+  CaseOutput lost;
+  lost.run.id = c.id;
+  lost.run.controller = s.controllers[c.controller].name;
+  lost.run.plant = s.plants[c.plant].name;
+  lost.run.reference = s.references[c.reference].name;
+  lost.run.seed = c.seed;
+  lost.run.dt_s = s.sim.dt_s;
+  mark_lost(lost.run, child);
+  return lost;
+}
+
 report::Timing to_report(const TimingResult& t) {
   return {t.samples, t.min_ns, t.p50_ns, t.p90_ns, t.p99_ns, t.p999_ns, t.max_ns, t.mean_ns,
           t.batch_mean_ns, t.budget_ns, t.meets_budget, t.max_rate_hz, t.clock_overhead_ns,
@@ -117,7 +180,7 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < cases.size(); i = next++) {
-      outputs[i] = run_case(s, cases[i], reg, opt);
+      outputs[i] = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
       progress.done(cases[i].id, outputs[i].run.status, outputs[i].run.wall_s);
     }
   };
@@ -137,8 +200,28 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
       CaseOutput& o = outputs[i];
       if (o.inputs.empty()) continue;
       const auto t0 = std::chrono::steady_clock::now();
-      auto fresh = reg.controllers.create(o.run.controller, effective_params(s.controllers[cases[i].controller], opt.full));
-      o.run.timing = to_report(time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock));
+      auto time_case = [&] {
+        auto fresh = reg.controllers.create(o.run.controller, effective_params(s.controllers[cases[i].controller], opt.full));
+        return to_report(time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock));
+      };
+      if (!opt.isolate) {
+        o.run.timing = time_case();
+      } else {
+        const ChildResult child = run_in_child(
+            [&] {
+              std::string bytes;
+              put(bytes, time_case());  // report::Timing is trivially copyable
+              return bytes;
+            },
+            opt.case_timeout_s);
+        if (child.kind == ChildResult::Kind::ok) {
+          std::size_t at = 0;
+          o.run.timing = take<report::Timing>(child.bytes, at);
+        } else {
+          mark_lost(o.run, child);
+          o.run.error = "timing: " + o.run.error;
+        }
+      }
       progress.done(cases[i].id, "timed", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     }
     progress.finish();

@@ -18,6 +18,8 @@ struct RunOptions {
   std::string traces_dir;  ///< write each case's trace as CSV here (empty: none)
   bool full = false;       ///< ignore the suite's `shortened` params
   bool timing = true;      ///< replay timing after the simulations
+  bool isolate = false;    ///< each case's simulation and timing in a child process
+  double case_timeout_s = 600;  ///< with isolate: a child still running after this is killed
 };
 
 report::Report run_suite(const Suite& suite, const Registries& registries, const RunOptions& options,

@@ -1,7 +1,8 @@
 #include "bench/suite.hpp"
 
+#include <regex.h>
+
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -216,11 +217,13 @@ std::vector<Case> expand_cases(const Suite& s, const std::string& filter) {
       }
     }
   }
-  std::regex re;
-  try {
-    re = std::regex(filter.empty() ? std::string(".*") : filter, std::regex::ECMAScript);
-  } catch (const std::regex_error& e) {
-    throw ConfigError("--filter \"" + filter + "\": not a valid regular expression (" + e.what() + ")");
+  // POSIX extended regular expressions (regex.h): std::regex trips GCC 12's
+  // -Wmaybe-uninitialized inside <functional>, and a filter needs nothing more.
+  regex_t re;
+  if (const int rc = regcomp(&re, filter.empty() ? "" : filter.c_str(), REG_EXTENDED | REG_NOSUB); rc != 0) {
+    char why[256];
+    regerror(rc, &re, why, sizeof why);
+    throw ConfigError("--filter \"" + filter + "\": not a valid regular expression (" + why + ")");
   }
   std::vector<Case> out;
   for (const auto& t : triples) {
@@ -231,9 +234,10 @@ std::vector<Case> expand_cases(const Suite& s, const std::string& filter) {
         id += '/';
         id += std::to_string(seed);  // appended in two steps: GCC 12 warns (-Wrestrict) on "/" + string
       }
-      if (std::regex_search(id, re)) out.push_back({id, t.controller, t.plant, t.reference, seed});
+      if (regexec(&re, id.c_str(), 0, nullptr, 0) == 0) out.push_back({id, t.controller, t.plant, t.reference, seed});
     }
   }
+  regfree(&re);
   if (out.empty()) {
     throw ConfigError(s.source + ": no case to run" + (filter.empty() ? "" : " matches --filter \"" + filter + "\""));
   }

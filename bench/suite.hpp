@@ -59,7 +59,7 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
 /// Reads `path` (malformed JSON: the line and column) and parses it.
 Suite load_suite(const std::string& path, const Registries& registries);
 
-/// The cases of `suite` whose id matches `filter` (ECMAScript regex, searched; empty: all).
+/// The cases of `suite` whose id matches `filter` (POSIX extended regex, searched; empty: all).
 /// Throws ConfigError for a bad regex or when nothing is left.
 std::vector<Case> expand_cases(const Suite& suite, const std::string& filter);
 

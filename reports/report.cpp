@@ -49,27 +49,49 @@ Timing timing_from(const nlohmann::json& j) {
 
 }  // namespace
 
+nlohmann::json to_json(const Run& run) {
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& [k, v] : run.metrics) metrics[k] = number(v);
+  nlohmann::json j = {{"id", run.id},
+                      {"controller", run.controller},
+                      {"plant", run.plant},
+                      {"reference", run.reference},
+                      {"params", run.params},
+                      {"seed", run.seed},
+                      {"dt_s", run.dt_s},
+                      {"status", run.status},
+                      {"integrator", run.integrator},
+                      {"metrics", metrics},
+                      {"sim", {{"steps", run.steps}, {"wall_s", run.wall_s}}}};
+  if (!run.error.empty()) j["error"] = run.error;
+  if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
+  if (run.timing) j["timing"] = timing_json(*run.timing);
+  return j;
+}
+
+Run run_from_json(const nlohmann::json& rj) {
+  Run run;
+  run.id = rj.at("id").get<std::string>();
+  run.controller = rj.at("controller").get<std::string>();
+  run.plant = rj.at("plant").get<std::string>();
+  run.reference = rj.at("reference").get<std::string>();
+  run.params = rj.at("params");
+  run.seed = rj.at("seed").get<std::uint64_t>();
+  run.dt_s = rj.at("dt_s").get<double>();
+  run.status = rj.at("status").get<std::string>();
+  run.error = rj.value("error", std::string());
+  run.integrator = rj.value("integrator", std::string());
+  for (const auto& [k, v] : rj.at("metrics").items()) run.metrics[k] = number(v);
+  if (rj.contains("timing")) run.timing = timing_from(rj.at("timing"));
+  run.steps = rj.at("sim").at("steps").get<long long>();
+  run.wall_s = rj.at("sim").at("wall_s").get<double>();
+  run.diverged_at_s = rj.value("diverged_at_s", 0.0);
+  return run;
+}
+
 nlohmann::json to_json(const Report& r) {
   nlohmann::json runs = nlohmann::json::array();
-  for (const Run& run : r.runs) {
-    nlohmann::json metrics = nlohmann::json::object();
-    for (const auto& [k, v] : run.metrics) metrics[k] = number(v);
-    nlohmann::json j = {{"id", run.id},
-                        {"controller", run.controller},
-                        {"plant", run.plant},
-                        {"reference", run.reference},
-                        {"params", run.params},
-                        {"seed", run.seed},
-                        {"dt_s", run.dt_s},
-                        {"status", run.status},
-                        {"integrator", run.integrator},
-                        {"metrics", metrics},
-                        {"sim", {{"steps", run.steps}, {"wall_s", run.wall_s}}}};
-    if (!run.error.empty()) j["error"] = run.error;
-    if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
-    if (run.timing) j["timing"] = timing_json(*run.timing);
-    runs.push_back(std::move(j));
-  }
+  for (const Run& run : r.runs) runs.push_back(to_json(run));
   return {{"schema", kSchema}, {"schema_version", kSchemaVersion}, {"context", r.context},
           {"suite", r.suite},  {"runs", runs}};
 }
@@ -87,25 +109,7 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
     Report r;
     r.context = j.at("context");
     r.suite = j.at("suite");
-    for (const auto& rj : j.at("runs")) {
-      Run run;
-      run.id = rj.at("id").get<std::string>();
-      run.controller = rj.at("controller").get<std::string>();
-      run.plant = rj.at("plant").get<std::string>();
-      run.reference = rj.at("reference").get<std::string>();
-      run.params = rj.at("params");
-      run.seed = rj.at("seed").get<std::uint64_t>();
-      run.dt_s = rj.at("dt_s").get<double>();
-      run.status = rj.at("status").get<std::string>();
-      run.error = rj.value("error", std::string());
-      run.integrator = rj.value("integrator", std::string());
-      for (const auto& [k, v] : rj.at("metrics").items()) run.metrics[k] = number(v);
-      if (rj.contains("timing")) run.timing = timing_from(rj.at("timing"));
-      run.steps = rj.at("sim").at("steps").get<long long>();
-      run.wall_s = rj.at("sim").at("wall_s").get<double>();
-      run.diverged_at_s = rj.value("diverged_at_s", 0.0);
-      r.runs.push_back(std::move(run));
-    }
+    for (const auto& rj : j.at("runs")) r.runs.push_back(run_from_json(rj));
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(source + ": malformed report: " + e.what());

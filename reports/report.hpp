@@ -55,6 +55,9 @@ struct Report {
 };
 
 nlohmann::json to_json(const Report& r);
+nlohmann::json to_json(const Run& run);
+/// One run of a report's "runs"; throws nlohmann::json::exception for a missing key.
+Run run_from_json(const nlohmann::json& j);
 /// Throws std::runtime_error naming `source` for another schema, another schema_version or a
 /// missing key.
 Report from_json(const nlohmann::json& j, const std::string& source);

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the built ctrlbench to a temporary prefix, builds examples/plugin against it as an
+# out-of-tree project, and runs the example suite with the plugin: every case must be ok
+# with finite metrics.
+set -euo pipefail
+build_dir=$1
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
+test -f "$work/prefix/lib/cmake/ctrlbench/ctrlbench-config.cmake"
+test -f "$work/prefix/lib/cmake/ctrlbench/ctrlbench-config-version.cmake"
+test -f "$work/prefix/include/ctrlbench/plugins/plugin.hpp"
+
+cmake -S "$source_dir/examples/plugin" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
+cmake --build "$work/build" > "$work/build.log"
+
+"$work/prefix/bin/ctrlbench" run "$source_dir/examples/plugin/suite.json" \
+  --plugin "$work/build/libsuper_twisting.so" -o "$work/report.json" > "$work/run.log" 2>&1 || {
+  cat "$work/run.log"
+  exit 1
+}
+cat "$work/run.log"
+runs=$(grep -c '"id": ' "$work/report.json")
+ok=$(grep -c '"status": "ok"' "$work/report.json")
+plugin_runs=$(grep -c '"id": "super_twisting/' "$work/report.json")
+echo "runs $runs, ok $ok, of the plugin $plugin_runs"
+test "$runs" -eq 4 && test "$ok" -eq 4 && test "$plugin_runs" -eq 2
+if grep -q '"rmse_m": null' "$work/report.json"; then
+  echo "a run has no RMSE" >&2
+  exit 1
+fi
+"$work/prefix/bin/ctrlbench" list controllers --plugin "$work/build/libsuper_twisting.so" | grep -q "super_twisting.*libsuper_twisting.so"
+echo "installed package, example plugin: ok"
