@@ -16,7 +16,7 @@ target_link_libraries(ctrlbench PRIVATE ctrlbench_framework CLI11::CLI11 ctrlben
 
 if(CTRLBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(ctrlbench_microbench microbench/plant_bench.cpp microbench/controller_bench.cpp)
+  add_executable(ctrlbench_microbench microbench/main.cpp microbench/plant_bench.cpp microbench/controller_bench.cpp)
   target_link_libraries(ctrlbench_microbench PRIVATE ctrlbench_framework benchmark::benchmark
                         ctrlbench_options)
 endif()

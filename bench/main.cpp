@@ -16,6 +16,7 @@
 #include "bench/runner.hpp"
 #include "core/build_info.hpp"
 #include "plugins/loader.hpp"
+#include "reports/compare.hpp"
 #include "reports/reproduction.hpp"
 #include "reports/summary.hpp"
 
@@ -157,6 +158,23 @@ int main(int argc, char** argv) {
       "CTRLBENCH_PLUGIN_PATH is loaded too";
   run->add_option("--plugin", plugins, plugin_help);
 
+  std::string cmp_base, cmp_new, cmp_policy, cmp_format = "text", cmp_only = "all";
+  bool cmp_normalize = false;
+  auto* cmp = app.add_subcommand("compare", "compare two reports, for CI: exit 0 when nothing regressed, 1 when "
+                                            "something did, 2 for bad input");
+  cmp->add_option("base", cmp_base, "the baseline report")->required();
+  cmp->add_option("new", cmp_new, "the report to judge")->required();
+  cmp->add_option("--policy", cmp_policy, "policy JSON: per metric (glob) a direction and tolerances "
+                                          "(README: Comparing reports); default: the built-in policy");
+  cmp->add_option("--format", cmp_format, "text | md (a pull-request comment) | json")
+      ->check(CLI::IsMember({"text", "md", "json"}))
+      ->capture_default_str();
+  cmp->add_option("--only", cmp_only, "judge all, accuracy or timing")
+      ->check(CLI::IsMember({"all", "accuracy", "timing"}))
+      ->capture_default_str();
+  cmp->add_flag("--normalize", cmp_normalize, "judge timing on ratios divided by the two reports' calibration-"
+                                              "kernel ratio (machines of different speed)");
+
   auto* list = app.add_subcommand("list", "list registered controllers, plants, references and built-in suites");
   std::string what = "all";
   std::string params_of;
@@ -206,6 +224,31 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*demo) return run_demo(reg, plant_name, amplitude_v, dt_s, csv);
+    if (*cmp) {
+      report::Report base, next;
+      report::Policy policy = report::Policy::builtin();
+      try {
+        base = report::read_report(cmp_base);
+        next = report::read_report(cmp_new);
+        if (!cmp_policy.empty()) {
+          std::ifstream is(cmp_policy);
+          if (!is) throw std::runtime_error(cmp_policy + ": cannot open");
+          policy = report::Policy::parse(nlohmann::json::parse(is), cmp_policy);
+        }
+      } catch (const std::exception& e) {  // unreadable, another schema, a policy that does not parse
+        throw ConfigError(e.what());
+      }
+      const auto scope = cmp_only == "accuracy" ? report::Scope::accuracy
+                         : cmp_only == "timing" ? report::Scope::timing
+                                                : report::Scope::all;
+      const report::Comparison c = report::compare(base, next, policy, scope, cmp_normalize);
+      if (cmp_format == "json") {
+        std::cout << report::to_json(c).dump(2) << "\n";
+      } else {
+        report::write_text(std::cout, c, cmp_format == "md");
+      }
+      return c.regressed() ? 1 : 0;
+    }
     if (*reproduce) {
       report::Report r;
       try {

@@ -150,7 +150,7 @@ CaseOutput run_case_isolated(const Suite& s, const Case& c, const Registries& re
 report::Timing to_report(const TimingResult& t) {
   return {t.samples, t.min_ns, t.p50_ns, t.p90_ns, t.p99_ns, t.p999_ns, t.max_ns, t.mean_ns,
           t.batch_mean_ns, t.budget_ns, t.meets_budget, t.max_rate_hz, t.clock_overhead_ns,
-          t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition};
+          t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition, t.sketch_ns};
 }
 
 }  // namespace
@@ -208,15 +208,9 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
         o.run.timing = time_case();
       } else {
         const ChildResult child = run_in_child(
-            [&] {
-              std::string bytes;
-              put(bytes, time_case());  // report::Timing is trivially copyable
-              return bytes;
-            },
-            opt.case_timeout_s);
+            [&] { return report::to_json(time_case()).dump(); }, opt.case_timeout_s);
         if (child.kind == ChildResult::Kind::ok) {
-          std::size_t at = 0;
-          o.run.timing = take<report::Timing>(child.bytes, at);
+          o.run.timing = report::timing_from_json(nlohmann::json::parse(child.bytes));
         } else {
           mark_lost(o.run, child);
           o.run.error = "timing: " + o.run.error;
@@ -229,6 +223,7 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
 
   report::Report r;
   r.context = report::build_context();
+  if (opt.timing) r.context["calibration_kernel_ns"] = calibration_kernel_ns(StepClock::calibrate());
   r.suite = s.as_given;
   r.suite["as_run"] = {{"source", s.source}, {"full", opt.full}, {"filter", opt.filter},
                        {"threads", threads}, {"cases", cases.size()}};

@@ -71,6 +71,22 @@ StepClock StepClock::calibrate() {
   return c;
 }
 
+double calibration_kernel_ns(const StepClock& clock) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int rep = 0; rep < 5; ++rep) {
+    double x = 1.0 + 1e-3 * rep;
+    const std::uint64_t a = clock.start();
+    for (int i = 0; i < 4096; ++i) {
+      x = x * 0.9999999 + 1e-7;
+      if ((i & 7) == 0) x = std::sqrt(x);
+    }
+    const std::uint64_t b = clock.stop();
+    g_sink = x;
+    best = std::min(best, clock.ns(b - a));
+  }
+  return best;
+}
+
 double quantile(const std::vector<double>& sorted, double q) noexcept {
   if (sorted.empty()) return 0.0;
   const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
@@ -126,6 +142,9 @@ TimingResult time_steps(Controller& controller, const NominalModel& model, doubl
   r.p99_ns = quantile(best, 0.99);
   r.p999_ns = quantile(best, 0.999);
   r.max_ns = best.back();
+  for (std::size_t i = 0; i < kSketchSize; ++i) {
+    r.sketch_ns.push_back(quantile(best, (static_cast<double>(i) + 0.5) / static_cast<double>(kSketchSize)));
+  }
   r.meets_budget = r.p999_ns <= r.budget_ns;
   // The p99.9 fills the budget's fraction of a period at this rate; a step timed as 0 (below
   // the clock's resolution) is counted as 1 ns.

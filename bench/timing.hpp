@@ -40,7 +40,12 @@ struct TimingResult {
   double clock_resolution_ns = 0;  ///< smallest step of the clock: samples are multiples of it
   std::size_t repetitions = 0;
   double p999_ns_worst_repetition = 0;
+  /// kSketchSize evenly spaced quantiles of the reported replay: what `ctrlbench compare`
+  /// tests two runs' distributions on.
+  std::vector<double> sketch_ns;
 };
+
+inline constexpr std::size_t kSketchSize = 200;
 
 /// The time-stamp counter (x86-64; steady_clock elsewhere), calibrated against steady_clock,
 /// with the cost of a back-to-back pair of reads.
@@ -65,6 +70,12 @@ class StepClock {
 TimingResult time_steps(Controller& controller, const NominalModel& model, double Ts,
                         const std::vector<Sample>& inputs, const TimingConfig& config,
                         const Budget& budget, const StepClock& clock);
+
+/// A fixed workload timed in the same process as the controllers (a chain of 4096 dependent
+/// multiply-adds with a square root every eighth, the kind of arithmetic a controller step
+/// does), ns: the best of five. A report from a slower machine is comparable after dividing
+/// by it.
+double calibration_kernel_ns(const StepClock& clock);
 
 /// Nearest-rank quantile of sorted values, q in [0, 1].
 double quantile(const std::vector<double>& sorted, double q) noexcept;

@@ -17,16 +17,19 @@ double number(const nlohmann::json& j) {
   return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
 }
 
-nlohmann::json timing_json(const Timing& t) {
+}  // namespace
+
+nlohmann::json to_json(const Timing& t) {
   return {{"samples", t.samples},     {"min_ns", t.min_ns},         {"p50_ns", t.p50_ns},
           {"p90_ns", t.p90_ns},       {"p99_ns", t.p99_ns},         {"p999_ns", t.p999_ns},
           {"max_ns", t.max_ns},       {"mean_ns", t.mean_ns},       {"batch_mean_ns", t.batch_mean_ns},
           {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
           {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns},
-          {"repetitions", t.repetitions}, {"p999_ns_worst_repetition", t.p999_ns_worst_repetition}};
+          {"repetitions", t.repetitions}, {"p999_ns_worst_repetition", t.p999_ns_worst_repetition},
+          {"sketch_ns", t.sketch_ns}};
 }
 
-Timing timing_from(const nlohmann::json& j) {
+Timing timing_from_json(const nlohmann::json& j) {
   Timing t;
   t.samples = j.at("samples").get<std::size_t>();
   t.min_ns = number(j.at("min_ns"));
@@ -44,10 +47,9 @@ Timing timing_from(const nlohmann::json& j) {
   t.clock_resolution_ns = number(j.value("clock_resolution_ns", nlohmann::json(0.0)));
   t.repetitions = j.value("repetitions", std::size_t{0});
   t.p999_ns_worst_repetition = number(j.value("p999_ns_worst_repetition", nlohmann::json(0.0)));
+  t.sketch_ns = j.value("sketch_ns", std::vector<double>{});
   return t;
 }
-
-}  // namespace
 
 nlohmann::json to_json(const Run& run) {
   nlohmann::json metrics = nlohmann::json::object();
@@ -65,7 +67,7 @@ nlohmann::json to_json(const Run& run) {
                       {"sim", {{"steps", run.steps}, {"wall_s", run.wall_s}}}};
   if (!run.error.empty()) j["error"] = run.error;
   if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
-  if (run.timing) j["timing"] = timing_json(*run.timing);
+  if (run.timing) j["timing"] = to_json(*run.timing);
   return j;
 }
 
@@ -82,7 +84,7 @@ Run run_from_json(const nlohmann::json& rj) {
   run.error = rj.value("error", std::string());
   run.integrator = rj.value("integrator", std::string());
   for (const auto& [k, v] : rj.at("metrics").items()) run.metrics[k] = number(v);
-  if (rj.contains("timing")) run.timing = timing_from(rj.at("timing"));
+  if (rj.contains("timing")) run.timing = timing_from_json(rj.at("timing"));
   run.steps = rj.at("sim").at("steps").get<long long>();
   run.wall_s = rj.at("sim").at("wall_s").get<double>();
   run.diverged_at_s = rj.value("diverged_at_s", 0.0);

@@ -28,6 +28,7 @@ struct Timing {
   double clock_resolution_ns = 0;
   std::size_t repetitions = 0;
   double p999_ns_worst_repetition = 0;
+  std::vector<double> sketch_ns;  ///< evenly spaced quantiles of the per-step times
 };
 
 struct Run {
@@ -56,6 +57,8 @@ struct Report {
 
 nlohmann::json to_json(const Report& r);
 nlohmann::json to_json(const Run& run);
+nlohmann::json to_json(const Timing& t);
+Timing timing_from_json(const nlohmann::json& j);
 /// One run of a report's "runs"; throws nlohmann::json::exception for a missing key.
 Run run_from_json(const nlohmann::json& j);
 /// Throws std::runtime_error naming `source` for another schema, another schema_version or a

@@ -22,8 +22,7 @@ std::vector<Sample> recorded(const Registries& reg, const std::string& controlle
   return record_inputs(*plant, *c, *ref, sim, kSamples);
 }
 
-void BM_ControllerStep(benchmark::State& state, std::string name) {
-  const Registries reg = builtin_registries();
+void BM_ControllerStep(benchmark::State& state, const Registries& reg, const std::string& name) {
   const std::vector<Sample> inputs = recorded(reg, name);
   auto c = reg.controllers.create(name, nullptr);
   auto plant = reg.plants.create("li2014", nullptr);
@@ -36,9 +35,8 @@ void BM_ControllerStep(benchmark::State& state, std::string name) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_ClosedLoop(benchmark::State& state, std::string controller, std::string plant_name) {
-  const Registries reg = builtin_registries();
-  auto plant = reg.plants.create(plant_name, nullptr);
+void BM_ClosedLoop(benchmark::State& state, const Registries& reg, const std::string& controller) {
+  auto plant = reg.plants.create("li2014", nullptr);
   auto c = reg.controllers.create(controller, nullptr);
   auto ref = reg.references.create("step_1um", {{"duration_s", 1e-2}});  // 1e6 steps a run
   SimConfig sim;
@@ -52,18 +50,22 @@ void BM_ClosedLoop(benchmark::State& state, std::string controller, std::string 
   state.SetItemsProcessed(steps);
 }
 
-int register_all() {
-  const Registries reg = builtin_registries();
+}  // namespace
+
+namespace ctrlbench {
+
+// One benchmark per registered controller (built-ins and loaded plugins), and the closed
+// loop of the paper's controller and of the cheapest baseline.
+void register_controller_benchmarks(const Registries& reg) {
   for (const auto& e : reg.controllers.entries()) {
-    benchmark::RegisterBenchmark(("BM_ControllerStep/" + e.name).c_str(), BM_ControllerStep, e.name);
+    benchmark::RegisterBenchmark(("BM_ControllerStep/" + e.name).c_str(),
+                                 [&reg, name = e.name](benchmark::State& s) { BM_ControllerStep(s, reg, name); });
   }
   for (const char* c : {"tsm_smdo", "pid"}) {
-    benchmark::RegisterBenchmark((std::string("BM_ClosedLoop/") + c + "/li2014").c_str(), BM_ClosedLoop,
-                                 std::string(c), std::string("li2014"))
+    benchmark::RegisterBenchmark((std::string("BM_ClosedLoop/") + c + "/li2014").c_str(),
+                                 [&reg, name = std::string(c)](benchmark::State& s) { BM_ClosedLoop(s, reg, name); })
         ->Unit(benchmark::kMillisecond);
   }
-  return 0;
 }
-const int registered = register_all();
 
-}  // namespace
+}  // namespace ctrlbench

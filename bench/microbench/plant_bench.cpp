@@ -36,5 +36,3 @@ BENCHMARK_CAPTURE(BM_PlantStep, linear2_exact, "linear2", "exact");
 BENCHMARK_CAPTURE(BM_PlantStep, li2014_odeint_dopri5, "li2014", "odeint_dopri5");
 BENCHMARK_CAPTURE(BM_PlantStep, li2014_literal_odeint_rosenbrock4, "li2014_literal",
                   "odeint_rosenbrock4");
-
-BENCHMARK_MAIN();

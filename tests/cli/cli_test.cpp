@@ -112,4 +112,31 @@ TEST_F(Cli, TheShippedSuiteFileParses) {
   EXPECT_THAT(r.output, HasSubstr("suites/li2014.json: no case to run"));  // parsed, valid, filtered to nothing
 }
 
+TEST_F(Cli, CompareExitCodes) {
+  const std::string suite = write("q.json", R"({"name": "q", "controllers": ["pid"], "plants": ["li2014"],
+      "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 1e-4}, "timing": {"samples": 300, "warmup": 30}})");
+  ASSERT_EQ(run("run " + suite + " -o " + report()).code, 0);
+  const std::string base = report();
+  EXPECT_EQ(run("compare " + base + " " + base).code, 0);
+
+  // The same report with one RMSE 50 % higher.
+  nlohmann::json j = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
+  j["runs"][0]["metrics"]["rmse_m"] = j["runs"][0]["metrics"]["rmse_m"].get<double>() * 1.5;
+  const std::string worse = write("worse.json", j.dump());
+  const Result r = run("compare " + base + " " + worse + " --format md");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_THAT(r.output, AllOf(HasSubstr("| pid/li2014/step_1um | rmse_m |"), HasSubstr("regressed")));
+
+  j["schema_version"] = 7;
+  const std::string future = write("future.json", j.dump());
+  const Result v = run("compare " + base + " " + future);
+  EXPECT_EQ(v.code, 2);
+  EXPECT_THAT(v.output, HasSubstr("schema_version 7"));
+  EXPECT_EQ(run("compare " + base + " /no/such/report.json").code, 2);
+  const std::string policy = write("policy.json", "{\"rules\": [");
+  const Result p = run("compare " + base + " " + base + " --policy " + policy);
+  EXPECT_EQ(p.code, 2);
+  EXPECT_THAT(p.output, HasSubstr("parse error"));
+}
+
 }  // namespace

@@ -1,1 +1,1 @@
-ctrlbench_test(reports_tests report_test.cpp reproduction_test.cpp)
+ctrlbench_test(reports_tests report_test.cpp reproduction_test.cpp compare_test.cpp)

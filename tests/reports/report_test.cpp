@@ -28,7 +28,7 @@ Report sample() {
   a.status = "ok";
   a.integrator = "exact";
   a.metrics = {{"rmse_m", 6.3e-8}, {"settling_time_s", std::nan("")}};
-  a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70};
+  a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70, {18.0, 22.0}};
   a.steps = 500000;
   a.wall_s = 0.05;
   Run b = a;

@@ -1,0 +1,230 @@
+#include "reports/compare.hpp"
+
+#include <fnmatch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+namespace ctrlbench::report {
+namespace {
+
+std::string key_of(const Run& r) {
+  return r.controller + "|" + r.plant + "|" + r.reference + "|" + r.params.dump() + "|" + std::to_string(r.seed);
+}
+
+Rule rule(std::string metric, Direction d, double abs_tol = 0.0) {
+  Rule r;
+  r.metric = std::move(metric);
+  r.direction = d;
+  r.abs_tol = abs_tol;
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+Policy Policy::builtin() {
+  Policy p;
+  // Errors, integrals, transients and control effort: lower is better. Tolerances absorb the
+  // last bits a different compiler or flag may change; a real change is far larger.
+  p.rules = {rule("time_at_max_s", Direction::ignore),
+             rule("stairs", Direction::ignore),
+             rule("stairs_settled", Direction::higher),
+             rule("within_half_stair_fraction", Direction::higher),
+             rule("steady_state_error_m", Direction::abs_lower, 1e-15),
+             rule("error_at_max_m", Direction::abs_lower, 1e-15),
+             rule("*_m", Direction::lower, 1e-15),
+             rule("i[as]e", Direction::lower, 1e-24),
+             rule("itae", Direction::lower, 1e-24),
+             rule("*", Direction::lower, 1e-12)};
+  Rule timing = rule("timing", Direction::lower);
+  p.rules.insert(p.rules.begin(), timing);
+  return p;
+}
+
+Policy Policy::parse(const nlohmann::json& j, const std::string& source) {
+  auto fail = [&](const std::string& what) { throw std::invalid_argument(source + ": " + what); };
+  if (!j.is_object()) fail("expected an object with \"rules\"");
+  for (const auto& [k, v] : j.items()) {
+    if (k != "rules" && k != "replace_defaults") fail(k + ": unknown key; expected rules, replace_defaults");
+  }
+  Policy p;
+  const auto& rules = j.value("rules", nlohmann::json::array());
+  if (!rules.is_array()) fail("rules: expected a list");
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    const std::string at = "rules[" + std::to_string(i) + "]";
+    const auto& r = rules[i];
+    if (!r.is_object() || !r.contains("metric") || !r.at("metric").is_string()) fail(at + ".metric: expected a string");
+    Rule out;
+    out.metric = r.at("metric").get<std::string>();
+    for (const auto& [k, v] : r.items()) {
+      if (k == "metric") continue;
+      if (k == "direction") {
+        const std::string d = v.is_string() ? v.get<std::string>() : "";
+        if (d == "lower") out.direction = Direction::lower;
+        else if (d == "higher") out.direction = Direction::higher;
+        else if (d == "abs_lower") out.direction = Direction::abs_lower;
+        else if (d == "ignore") out.direction = Direction::ignore;
+        else fail(at + ".direction: expected lower, higher, abs_lower or ignore, got " + v.dump());
+      } else if (k == "rel_tol" || k == "abs_tol" || k == "alpha" || k == "min_effect") {
+        if (!v.is_number() || v.get<double>() < 0) fail(at + "." + k + ": expected a non-negative number, got " + v.dump());
+        const double x = v.get<double>();
+        (k == "rel_tol" ? out.rel_tol : k == "abs_tol" ? out.abs_tol : k == "alpha" ? out.alpha : out.min_effect) = x;
+      } else {
+        fail(at + "." + k + ": unknown key; expected metric, direction, rel_tol, abs_tol, alpha, min_effect");
+      }
+    }
+    p.rules.push_back(out);
+  }
+  const auto replace = j.value("replace_defaults", false);
+  if (!replace) {
+    for (auto& r : builtin().rules) p.rules.push_back(r);
+  }
+  return p;
+}
+
+const Rule* Policy::rule_for(const std::string& metric) const {
+  for (const auto& r : rules) {
+    if (fnmatch(r.metric.c_str(), metric.c_str(), 0) == 0) return &r;
+  }
+  return nullptr;
+}
+
+bool Comparison::regressed() const {
+  return std::any_of(changes.begin(), changes.end(), [](const Change& c) { return c.verdict == "regressed"; });
+}
+
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n1 = static_cast<double>(a.size()), n2 = static_cast<double>(b.size());
+  if (a.empty() || b.empty()) return 1.0;
+  std::vector<std::pair<double, int>> all;
+  for (double x : a) all.push_back({x, 0});
+  for (double x : b) all.push_back({x, 1});
+  std::sort(all.begin(), all.end());
+  const double n = n1 + n2;
+  double rank_a = 0.0, ties = 0.0;
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i;
+    while (j < all.size() && all[j].first == all[i].first) ++j;
+    const double avg = (static_cast<double>(i) + static_cast<double>(j) + 1.0) / 2.0;  // ranks i+1 … j
+    const double t = static_cast<double>(j - i);
+    ties += t * t * t - t;
+    for (std::size_t k = i; k < j; ++k) rank_a += all[k].second == 0 ? avg : 0.0;
+    i = j;
+  }
+  const double u = rank_a - n1 * (n1 + 1) / 2;
+  const double var = n1 * n2 / 12.0 * ((n + 1) - ties / (n * (n - 1)));
+  if (var <= 0) return 1.0;  // every value equal
+  const double z = (std::abs(u - n1 * n2 / 2) - 0.5) / std::sqrt(var);  // continuity correction
+  return std::erfc(std::max(z, 0.0) / std::sqrt(2.0));
+}
+
+Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize) {
+  Comparison c;
+  std::map<std::string, const Run*> by_key;
+  for (const Run& r : next.runs) by_key[key_of(r)] = &r;
+  std::map<std::string, bool> seen;
+  auto calibration = [](const Report& r) {
+    return r.context.is_object() ? r.context.value("calibration_kernel_ns", 0.0) : 0.0;
+  };
+  const double cal_base = calibration(base);
+  const double cal_next = calibration(next);
+  const double cal_ratio = cal_base > 0 && cal_next > 0 ? cal_next / cal_base : 0.0;
+
+  for (const Run& b : base.runs) {
+    const auto it = by_key.find(key_of(b));
+    if (it == by_key.end()) {
+      c.missing.push_back(b.id);
+      continue;
+    }
+    const Run& n = *it->second;
+    seen[key_of(b)] = true;
+    if (scope != Scope::timing) {
+      if (b.status != n.status) {
+        Change ch{b.id, "status (" + b.status + " -> " + n.status + ")", 0, 0, 0, 0, 1, ""};
+        ch.verdict = b.status == "ok" ? "regressed" : (n.status == "ok" ? "improved" : "regressed");
+        c.changes.push_back(ch);
+      }
+      std::map<std::string, bool> metrics;
+      for (const auto& [k, v] : b.metrics) metrics[k] = true;
+      for (const auto& [k, v] : n.metrics) metrics[k] = true;
+      for (const auto& [name, unused] : metrics) {
+        const Rule* rule = policy.rule_for(name);
+        if (!rule || rule->direction == Direction::ignore) continue;
+        const auto bi = b.metrics.find(name), ni = n.metrics.find(name);
+        if (bi == b.metrics.end() || ni == n.metrics.end()) continue;  // applies to one only: not comparable
+        const double x = bi->second, y = ni->second;
+        Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
+        if (std::isnan(x) || std::isnan(y)) {  // a value appeared or vanished (a step that stopped settling)
+          if (std::isnan(x) == std::isnan(y)) continue;
+          ch.verdict = std::isnan(y) ? "regressed" : "improved";
+          c.changes.push_back(ch);
+          continue;
+        }
+        if (std::abs(y - x) <= std::max(rule->abs_tol, rule->rel_tol * std::abs(x))) continue;
+        const bool worse = rule->direction == Direction::lower    ? y > x
+                           : rule->direction == Direction::higher ? y < x
+                                                                  : std::abs(y) > std::abs(x);
+        ch.verdict = worse ? "regressed" : "improved";
+        c.changes.push_back(ch);
+      }
+    }
+    if (scope != Scope::accuracy && b.timing && n.timing) {
+      const Rule* rule = policy.rule_for("timing");
+      if (!rule || rule->direction == Direction::ignore) continue;
+      const double mb = mean(b.timing->sketch_ns), mn = mean(n.timing->sketch_ns);
+      if (mb <= 0) continue;
+      Change ch{b.id, "timing (mean step, ns)", mb, mn, mn / mb, cal_ratio > 0 ? mn / mb / cal_ratio : 0.0,
+                mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns), ""};
+      const double judged = normalize && cal_ratio > 0 ? ch.normalized_ratio : ch.ratio;
+      if (ch.p_value >= rule->alpha) continue;
+      if (judged > 1 + rule->min_effect) ch.verdict = "regressed";
+      else if (judged < 1 / (1 + rule->min_effect)) ch.verdict = "improved";
+      else continue;
+      c.changes.push_back(ch);
+    }
+  }
+  for (const Run& n : next.runs) {
+    if (!seen.count(key_of(n))) c.added.push_back(n.id);
+  }
+  return c;
+}
+
+void write_text(std::ostream& os, const Comparison& c, bool md) {
+  char line[512];
+  if (c.changes.empty()) {
+    os << "no metric changed beyond the policy's tolerances\n";
+  } else {
+    if (md) os << "| run | metric | base | new | ratio | normalized | verdict |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& ch : c.changes) {
+      char norm[32] = "-";
+      if (ch.normalized_ratio > 0) std::snprintf(norm, sizeof norm, "%.3f", ch.normalized_ratio);
+      const char* fmt = md ? "| %s | %s | %.6g | %.6g | %.4g | %s | %s |\n" : "%-34s %-28s %12.6g %12.6g %8.4g %10s  %s\n";
+      std::snprintf(line, sizeof line, fmt, ch.id.c_str(), ch.metric.c_str(), ch.base, ch.next, ch.ratio, norm,
+                    ch.verdict.c_str());
+      os << line;
+    }
+  }
+  for (const auto& id : c.missing) os << (md ? "- " : "") << "missing in the new report: " << id << "\n";
+  for (const auto& id : c.added) os << (md ? "- " : "") << "new in the new report: " << id << "\n";
+  os << (c.regressed() ? "REGRESSED\n" : "ok: nothing regressed\n");
+}
+
+nlohmann::json to_json(const Comparison& c) {
+  nlohmann::json changes = nlohmann::json::array();
+  for (const auto& ch : c.changes) {
+    changes.push_back({{"id", ch.id}, {"metric", ch.metric}, {"base", ch.base}, {"new", ch.next},
+                       {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
+                       {"verdict", ch.verdict}});
+  }
+  return {{"changes", changes}, {"missing", c.missing}, {"added", c.added}, {"regressed", c.regressed()}};
+}
+
+}  // namespace ctrlbench::report

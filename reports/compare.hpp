@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// Comparing two reports, the CI gate: runs are matched by controller, plant, reference,
+/// parameters and seed; every metric is judged by a policy. Accuracy is deterministic and
+/// gets relative tolerances; timing is noisy and is judged by a Mann-Whitney U test on the
+/// two runs' per-step time sketches together with a minimum effect size, so a rerun of the
+/// same binary does not alarm.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "reports/report.hpp"
+
+namespace ctrlbench::report {
+
+enum class Direction { lower, higher, abs_lower, ignore };
+
+struct Rule {
+  std::string metric;  ///< glob (fnmatch); "timing" is the per-step time
+  Direction direction = Direction::lower;
+  double rel_tol = 1e-6;     ///< accuracy: |new − base| ≤ max(abs_tol, rel_tol·|base|) is no change
+  double abs_tol = 0.0;
+  double alpha = 1e-3;       ///< timing: significance of the Mann-Whitney test
+  double min_effect = 0.2;   ///< timing: and a mean ratio beyond 1 ± min_effect
+};
+
+struct Policy {
+  std::vector<Rule> rules;  ///< first match wins
+  /// The built-in policy (README "Comparing reports").
+  static Policy builtin();
+  /// {"rules": [{"metric", "direction", "rel_tol", "abs_tol", "alpha", "min_effect"}],
+  ///  "replace_defaults": false}: the file's rules, then the built-in ones unless replaced.
+  /// Throws std::invalid_argument naming `source` and the key.
+  static Policy parse(const nlohmann::json& j, const std::string& source);
+  const Rule* rule_for(const std::string& metric) const;
+};
+
+struct Change {
+  std::string id, metric;
+  double base = 0, next = 0, ratio = 0;
+  double normalized_ratio = 0;  ///< timing: ratio / (calibration ratio), 0 when unknown
+  double p_value = 1;           ///< timing
+  std::string verdict;          ///< regressed | improved
+};
+
+struct Comparison {
+  std::vector<Change> changes;
+  std::vector<std::string> missing;  ///< in the base, not in the new report
+  std::vector<std::string> added;    ///< in the new report, not in the base
+  bool regressed() const;
+};
+
+enum class Scope { all, accuracy, timing };
+
+/// `normalize`: judge timing on ratios divided by the calibration kernels' ratio.
+Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize);
+
+/// Two-sided p-value of the Mann-Whitney U test (normal approximation, tie-corrected).
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b);
+
+void write_text(std::ostream& os, const Comparison& c, bool markdown);
+nlohmann::json to_json(const Comparison& c);
+
+}  // namespace ctrlbench::report
