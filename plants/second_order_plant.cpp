@@ -98,7 +98,8 @@ SecondOrderPlant::SecondOrderPlant(const SecondOrderPlantConfig& c) : cfg_(c) {
     throw ConfigError("plant.integrator = \"" + c.integrator +
                       "\" is not allowed; expected one of auto|exact|odeint_dopri5|odeint_rosenbrock4");
   }
-  if (resolved_ == "exact" && !ideal_amp) {
+  exact_ = resolved_ == "exact";
+  if (exact_ && !ideal_amp) {
     throw ConfigError("plant.integrator = \"exact\" needs an ideal amplifier, but "
                       "amplifier_bandwidth_hz = " + format_value(c.amplifier_bandwidth_hz) +
                       "; use auto, odeint_dopri5 or odeint_rosenbrock4");
@@ -116,7 +117,7 @@ void SecondOrderPlant::reset(double Ts) {
   k_ = 0;
   const Disturbance& d = cfg_.disturbance;
   disturbed_ = d.constant != 0.0 || d.step != 0.0 || d.sine != 0.0;
-  if (resolved_ == "exact") {
+  if (exact_) {
     const ZohDiscretization z = discretize_zoh(cfg_.a1, cfg_.a0, Ts);
     phi_ = z.phi;
     gamma_ = z.gamma;
@@ -155,7 +156,7 @@ NominalModel SecondOrderPlant::nominal() const {
 }
 
 void SecondOrderPlant::advance(double u) noexcept {
-  if (resolved_.size() == 5) {  // "exact": the hot path, decided without a string compare
+  if (exact_) {
     advance_exact(u);
   } else {
     advance_odeint(u);

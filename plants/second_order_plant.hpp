@@ -64,6 +64,7 @@ class SecondOrderPlant final : public Plant {
   SecondOrderPlantConfig cfg_;
   std::optional<BoucWen> bw_;
   std::string resolved_;
+  bool exact_ = true;  // resolved_ == "exact", decided once: the hot path branches on a bool
   double Ts_ = 0.0;
 
   // exact
