@@ -101,7 +101,8 @@ TEST(Plugins, IsolateSurvivesACrashAndAHang) {
       EXPECT_TRUE(std::isfinite(run.metrics.at("rmse_m"))) << run.id;
     }
     if (run.controller == "test_crashing") {
-      EXPECT_THAT(run.error, HasSubstr("signal 11"));
+      // SIGSEGV (11), or SIGABRT (6) where a sanitizer catches the fault and aborts.
+      EXPECT_THAT(run.error, HasSubstr("killed by signal"));
     }
   }
   fs::remove_all(dir);
