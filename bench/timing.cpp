@@ -125,11 +125,25 @@ TimingResult time_steps(Controller& controller, const NominalModel& model, doubl
     r.p999_ns_worst_repetition = std::max(r.p999_ns_worst_repetition, p999);
     if (best.empty() || p999 < quantile(best, 0.999)) best = ns;
 
+    // The batch replay in blocks: their sum is the batch mean, their spread the sketch.
+    const std::size_t blocks = std::min(kSketchSize, n);
+    const std::size_t per_block = n / blocks;
+    std::vector<double> block_ns(blocks);
+    double total = 0.0;
     controller.reset(model, Ts);
-    const std::uint64_t a = clock.start();
-    for (std::size_t i = 0; i < n; ++i) sink += controller.step(inputs[i]);
-    const std::uint64_t b = clock.stop();
-    r.batch_mean_ns = std::min(r.batch_mean_ns, clock.ns(b - a) / static_cast<double>(n));
+    for (std::size_t k = 0; k < blocks; ++k) {
+      const std::uint64_t a = clock.start();
+      for (std::size_t i = k * per_block; i < (k + 1) * per_block; ++i) sink += controller.step(inputs[i]);
+      const std::uint64_t b = clock.stop();
+      const double ns_block = std::max(0.0, clock.ns(b - a) - clock.ns(static_cast<std::uint64_t>(clock.overhead_ticks())));
+      block_ns[k] = ns_block / static_cast<double>(per_block);
+      total += ns_block;
+    }
+    const double batch_mean = total / static_cast<double>(blocks * per_block);
+    if (batch_mean < r.batch_mean_ns) {
+      r.batch_mean_ns = batch_mean;
+      r.sketch_ns = block_ns;
+    }
   }
   g_sink = sink;
 
@@ -142,9 +156,6 @@ TimingResult time_steps(Controller& controller, const NominalModel& model, doubl
   r.p99_ns = quantile(best, 0.99);
   r.p999_ns = quantile(best, 0.999);
   r.max_ns = best.back();
-  for (std::size_t i = 0; i < kSketchSize; ++i) {
-    r.sketch_ns.push_back(quantile(best, (static_cast<double>(i) + 0.5) / static_cast<double>(kSketchSize)));
-  }
   r.meets_budget = r.p999_ns <= r.budget_ns;
   // The p99.9 fills the budget's fraction of a period at this rate; a step timed as 0 (below
   // the clock's resolution) is counted as 1 ns.

@@ -40,8 +40,9 @@ struct TimingResult {
   double clock_resolution_ns = 0;  ///< smallest step of the clock: samples are multiples of it
   std::size_t repetitions = 0;
   double p999_ns_worst_repetition = 0;
-  /// kSketchSize evenly spaced quantiles of the reported replay: what `ctrlbench compare`
-  /// tests two runs' distributions on.
+  /// Per-step means of kSketchSize consecutive blocks of the fastest batch replay: what
+  /// `ctrlbench compare` tests two runs on. A block lasts many clock steps, so unlike single
+  /// steps below the clock's resolution its mean is not a rounding artefact.
   std::vector<double> sketch_ns;
 };
 

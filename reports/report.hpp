@@ -28,7 +28,7 @@ struct Timing {
   double clock_resolution_ns = 0;
   std::size_t repetitions = 0;
   double p999_ns_worst_repetition = 0;
-  std::vector<double> sketch_ns;  ///< evenly spaced quantiles of the per-step times
+  std::vector<double> sketch_ns;  ///< per-step means of 200 consecutive blocks of steps
 };
 
 struct Run {
