@@ -4,6 +4,8 @@
 
 #include "bench/builtins.hpp"
 #include "bench/recorded_inputs.hpp"
+#include "controllers/terminal_powers.hpp"
+#include "controllers/tsm_smdo.hpp"
 
 namespace {
 
@@ -50,6 +52,44 @@ void BM_ClosedLoop(benchmark::State& state, const Registries& reg, const std::st
   state.SetItemsProcessed(steps);
 }
 
+// The three fractional powers of one TSM step, eq. (10), (11) and (14): written plainly with
+// three std::pow calls, and as tsm_smdo computes them (one pow, a division, a square root).
+// Inputs: e and s of tsm_smdo's own recorded closed loop.
+struct PowerInputs {
+  std::vector<double> e, s;
+};
+PowerInputs power_inputs(const Registries& reg) {
+  PowerInputs in;
+  const TsmSmdoParams p;
+  double integral = 0.0;
+  for (const Sample& x : recorded(reg, "tsm_smdo")) {
+    const double e0 = x.y - x.r;
+    integral += kTs * e0;
+    const double e = e0 + p.k0 * integral;
+    in.e.push_back(e);
+    in.s.push_back(x.ydot - x.rdot + p.k0 * e0 + p.mu * sig(e, p.lambda));
+  }
+  return in;
+}
+
+void BM_TsmPowers(benchmark::State& state, const Registries& reg, bool shared) {
+  const PowerInputs in = power_inputs(reg);
+  const TsmSmdoParams p;
+  const double delta_pow = std::pow(p.delta, p.lambda - 1);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const double e = in.e[i], s = in.s[i];
+    if (shared) {
+      const TerminalPowers tp = terminal_powers(std::abs(e), p.lambda, p.delta, delta_pow);
+      benchmark::DoNotOptimize(tp.abs_pow_lambda + tp.guarded_pow_lambda_m1 + reaching_power(s, p.rho, true));
+    } else {
+      benchmark::DoNotOptimize(sig(e, p.lambda) + std::pow(std::max(std::abs(e), p.delta), p.lambda - 1) +
+                               sig(s, p.rho));
+    }
+    if (++i == in.e.size()) i = 0;
+  }
+}
+
 }  // namespace
 
 namespace ctrlbench {
@@ -61,6 +101,9 @@ void register_controller_benchmarks(const Registries& reg) {
     benchmark::RegisterBenchmark(("BM_ControllerStep/" + e.name).c_str(),
                                  [&reg, name = e.name](benchmark::State& s) { BM_ControllerStep(s, reg, name); });
   }
+  benchmark::RegisterBenchmark("BM_TsmPowers/straightforward_three_pow",
+                               [&reg](benchmark::State& s) { BM_TsmPowers(s, reg, false); });
+  benchmark::RegisterBenchmark("BM_TsmPowers/shared", [&reg](benchmark::State& s) { BM_TsmPowers(s, reg, true); });
   for (const char* c : {"tsm_smdo", "pid"}) {
     benchmark::RegisterBenchmark((std::string("BM_ClosedLoop/") + c + "/li2014").c_str(),
                                  [&reg, name = std::string(c)](benchmark::State& s) { BM_ClosedLoop(s, reg, name); })
