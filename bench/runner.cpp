@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cstring>
 #include <type_traits>
@@ -180,7 +181,13 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t i = next++; i < cases.size(); i = next++) {
-      outputs[i] = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
+      try {
+        outputs[i] = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
+      } catch (const std::exception& e) {  // the isolation itself failed (fork, pipe, a truncated result)
+        outputs[i].run.id = cases[i].id;
+        outputs[i].run.status = "error";
+        outputs[i].run.error = e.what();
+      }
       progress.done(cases[i].id, outputs[i].run.status, outputs[i].run.wall_s);
     }
   };
@@ -190,9 +197,11 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
   for (auto& t : pool) t.join();
   progress.finish();
 
+  report::Report r;
   if (opt.timing) {
     // One case at a time, nothing else running: the measurement is not disturbed by the suite.
     const StepClock clock = StepClock::calibrate();
+    r.context["calibration_kernel_ns"] = calibration_kernel_ns(clock);
     std::size_t timed = 0;
     for (const auto& o : outputs) timed += !o.inputs.empty();
     progress.phase("timing", timed);
@@ -221,9 +230,7 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
     progress.finish();
   }
 
-  report::Report r;
-  r.context = report::build_context();
-  if (opt.timing) r.context["calibration_kernel_ns"] = calibration_kernel_ns(StepClock::calibrate());
+  r.context.update(report::build_context());
   r.suite = s.as_given;
   r.suite["as_run"] = {{"source", s.source}, {"full", opt.full}, {"filter", opt.filter},
                        {"threads", threads}, {"cases", cases.size()}};
