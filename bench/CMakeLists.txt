@@ -9,7 +9,7 @@ endforeach()
 configure_file(builtin_suites_data.hpp.in ${PROJECT_BINARY_DIR}/generated/bench/builtin_suites_data.hpp @ONLY)
 
 target_sources(ctrlbench_framework PRIVATE builtin_suites.cpp builtins.cpp hysteresis_loop.cpp metrics.cpp recorded_inputs.cpp timing.cpp
-  child_process.cpp progress.cpp runner.cpp simulate.cpp suite.cpp trace.cpp)
+  child_process.cpp html_job.cpp progress.cpp runner.cpp simulate.cpp suite.cpp trace.cpp)
 
 add_executable(ctrlbench main.cpp)
 target_link_libraries(ctrlbench PRIVATE ctrlbench_framework CLI11::CLI11 ctrlbench_options)

@@ -12,6 +12,7 @@
 
 #include "bench/builtin_suites.hpp"
 #include "bench/builtins.hpp"
+#include "bench/html_job.hpp"
 #include "bench/hysteresis_loop.hpp"
 #include "bench/runner.hpp"
 #include "core/build_info.hpp"
@@ -77,6 +78,7 @@ struct RunArgs {
   std::string out = "reports/latest.json";
   RunOptions options;
   bool no_timing = false;
+  std::string html;
 };
 
 Suite resolve_suite(const std::string& arg, const Registries& reg) {
@@ -95,10 +97,18 @@ int run_command(const Registries& reg, RunArgs args) {
   Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
   std::cerr << "suite " << suite.name << " (" << suite.source << "), dt = " << suite.sim.dt_s << " s"
             << (args.options.full ? ", full length" : "") << "\n";
+  // Without --traces, the page's traces are temporary.
+  const bool page_traces = !args.html.empty() && args.options.traces_dir.empty();
+  if (page_traces) args.options.traces_dir = (std::filesystem::path(args.html) / ".traces").string();
   const report::Report r = run_suite(suite, reg, args.options, progress);
   report::write_atomically(r, args.out);
   report::write_summary(std::cout, r);
   std::cout << "\nreport: " << args.out << "\n";
+  if (!args.html.empty()) {
+    render_html(r, reg, args.html, args.options.traces_dir, progress);
+    if (page_traces) std::filesystem::remove_all(args.options.traces_dir);
+    std::cout << "page: " << (std::filesystem::path(args.html) / "index.html").string() << "\n";
+  }
   return 0;
 }
 
@@ -137,6 +147,7 @@ int main(int argc, char** argv) {
   run->add_flag("--full", run_args.options.full, "run the paper's full lengths (e.g. 100 and 1000 stairs) instead "
                                                  "of the suite's shortened ones");
   run->add_flag("--no-timing", run_args.no_timing, "skip the per-step timing phase");
+  run->add_option("--html", run_args.html, "also write a comparison page DIR/index.html (figures by gnuplot)");
   run->add_flag("--isolate", run_args.options.isolate,
                 "run each case (and its timing) in a child process: a plugin that crashes or hangs "
                 "gives its case status crashed or timeout, and the suite goes on");
@@ -174,6 +185,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   cmp->add_flag("--normalize", cmp_normalize, "judge timing on ratios divided by the two reports' calibration-"
                                               "kernel ratio (machines of different speed)");
+
+  std::string page_in, page_out;
+  auto* page = app.add_subcommand("report", "write a self-contained HTML comparison page of a report: tables, "
+                                            "every controller's response, error and control signal per reference, "
+                                            "the hysteresis loop, per-step timing (figures by gnuplot)");
+  page->add_option("report", page_in, "a report of `ctrlbench run`")->required();
+  page->add_option("--out", page_out, "directory for index.html and its figures")->required();
+  page->add_option("--plugin", plugins, "plugins the report's suite needs");
 
   auto* list = app.add_subcommand("list", "list registered controllers, plants, references and built-in suites");
   std::string what = "all";
@@ -224,6 +243,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*demo) return run_demo(reg, plant_name, amplitude_v, dt_s, csv);
+    if (*page) {
+      report::Report r;
+      try {
+        r = report::read_report(page_in);
+      } catch (const std::runtime_error& e) {
+        throw ConfigError(e.what());
+      }
+      Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
+      render_html(r, reg, page_out, "", progress);
+      std::cout << "page: " << (std::filesystem::path(page_out) / "index.html").string() << "\n";
+      return 0;
+    }
     if (*cmp) {
       report::Report base, next;
       report::Policy policy = report::Policy::builtin();

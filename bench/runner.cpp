@@ -60,8 +60,10 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     sim.duration_s = s.sim.duration_s;
     sim.seed = c.seed;
     const long long steps = step_count(sim, *reference);
+    // Auto decimation is odd: a trace of a signal that alternates every step (a sampled
+    // sliding mode's u) then alternates too, instead of aliasing to one of its values.
     sim.decimation = s.sim.decimation > 0 ? s.sim.decimation
-                                          : static_cast<int>(std::max(1LL, steps / kTraceRows));
+                                          : static_cast<int>(std::max(1LL, steps / kTraceRows) | 1);
     sim.input_samples = opt.timing ? s.timing.samples : 0;
     MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, steps));
 
@@ -74,7 +76,7 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     run.metrics = metrics.finish();
 
     if (!opt.traces_dir.empty()) {
-      const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (file_stem(c.id) + ".csv");
+      const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (report::file_stem(c.id) + ".csv");
       std::ofstream os(path);
       trace.write_csv(os);
       if (!os) throw std::runtime_error("cannot write the trace " + path.string());
@@ -155,20 +157,6 @@ report::Timing to_report(const TimingResult& t) {
 }
 
 }  // namespace
-
-std::string file_stem(const std::string& id) {
-  std::string out;
-  for (char ch : id) {
-    if (ch == '/') {
-      out += "__";
-    } else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.') {
-      out += ch;
-    } else {
-      out += '_';
-    }
-  }
-  return out;
-}
 
 report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions& opt, Progress& progress) {
   const std::vector<Case> cases = expand_cases(s, opt.filter);

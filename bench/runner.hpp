@@ -25,7 +25,5 @@ struct RunOptions {
 report::Report run_suite(const Suite& suite, const Registries& registries, const RunOptions& options,
                          Progress& progress);
 
-/// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name.
-std::string file_stem(const std::string& id);
 
 }  // namespace ctrlbench

@@ -1,5 +1,6 @@
 #include "reports/report.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -116,6 +117,43 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(source + ": malformed report: " + e.what());
   }
+}
+
+std::vector<std::string> id_parts(const std::string& id) {
+  std::vector<std::string> parts(1);
+  for (char ch : id) {
+    if (ch == '/') {
+      parts.emplace_back();
+    } else {
+      parts.back() += ch;
+    }
+  }
+  return parts;
+}
+
+std::string reference_label(const Run& run) {
+  const auto p = id_parts(run.id);
+  return p.size() >= 3 ? p[2] : run.reference;
+}
+
+std::string row_label(const Run& run) {
+  const auto p = id_parts(run.id);
+  if (p.size() < 3) return run.id;
+  return p[0] + "/" + p[1] + (p.size() > 3 ? "/" + p[3] : "");
+}
+
+std::string file_stem(const std::string& id) {
+  std::string out;
+  for (char ch : id) {
+    if (ch == '/') {
+      out += "__";
+    } else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.') {
+      out += ch;
+    } else {
+      out += '_';
+    }
+  }
+  return out;
 }
 
 void write_atomically(const Report& r, const std::filesystem::path& path) {

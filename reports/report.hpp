@@ -65,6 +65,15 @@ Run run_from_json(const nlohmann::json& j);
 /// missing key.
 Report from_json(const nlohmann::json& j, const std::string& source);
 
+/// An id is controller/plant/reference[/seed] (labels carry no '/'): its parts.
+std::vector<std::string> id_parts(const std::string& id);
+/// The reference's label in a run's id.
+std::string reference_label(const Run& run);
+/// The id without the reference: what tells the rows of one reference apart.
+std::string row_label(const Run& run);
+/// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name.
+std::string file_stem(const std::string& id);
+
 /// Writes `r` to a temporary file beside `path` and renames it over `path`: a failure leaves
 /// either the old file or none, never half a report.
 void write_atomically(const Report& r, const std::filesystem::path& path);

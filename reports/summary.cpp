@@ -24,37 +24,12 @@ std::string timing_cell(const Run& run, double Timing::*field) {
   return buf;
 }
 
-// An id is controller/plant/reference[/seed] (labels carry no '/').
-std::vector<std::string> id_parts(const std::string& id) {
-  std::vector<std::string> parts(1);
-  for (char ch : id) {
-    if (ch == '/') {
-      parts.emplace_back();
-    } else {
-      parts.back() += ch;
-    }
-  }
-  return parts;
-}
-
-// What tells the rows of one reference apart: the id without the reference.
-std::string row_name(const Run& run) {
-  const auto p = id_parts(run.id);
-  if (p.size() < 3) return run.id;
-  return p[0] + "/" + p[1] + (p.size() > 3 ? "/" + p[3] : "");
-}
-
-std::string reference_of(const Run& run) {
-  const auto p = id_parts(run.id);
-  return p.size() >= 3 ? p[2] : run.reference;
-}
-
 }  // namespace
 
 void write_summary(std::ostream& os, const Report& r) {
   std::vector<std::string> refs;
   for (const Run& run : r.runs) {
-    const std::string ref = reference_of(run);
+    const std::string ref = reference_label(run);
     bool seen = false;
     for (const auto& x : refs) seen = seen || x == ref;
     if (!seen) refs.push_back(ref);
@@ -66,14 +41,14 @@ void write_summary(std::ostream& os, const Report& r) {
                   "settle ms", "overshoot%", "RMSE nm", "max|e| nm", "u_max V", "p50 ns", "p99 ns", "budget");
     os << line;
     for (const Run& run : r.runs) {
-      if (reference_of(run) != ref) continue;
+      if (reference_label(run) != ref) continue;
       const bool stairs = run.metrics.count("stair_settling_time_mean_s") > 0;
       const std::string settle = stairs ? cell(run, "stair_settling_time_mean_s", 1e3, "%.4g")
                                         : cell(run, "settling_time_s", 1e3, "%.4g");
       const std::string overshoot = stairs ? cell(run, "stair_overshoot_max_pct", 1.0, "%.3g")
                                            : cell(run, "overshoot_pct", 1.0, "%.3g");
       const std::string budget = run.timing ? (run.timing->meets_budget ? "meets" : "misses") : "-";
-      std::snprintf(line, sizeof line, "  %-28s %-8s %10s %10s %12s %12s %10s %8s %8s %7s\n", row_name(run).c_str(),
+      std::snprintf(line, sizeof line, "  %-28s %-8s %10s %10s %12s %12s %10s %8s %8s %7s\n", row_label(run).c_str(),
                     run.status.c_str(), settle.c_str(), overshoot.c_str(), cell(run, "rmse_m", 1e9, "%.4g").c_str(),
                     cell(run, "max_abs_error_m", 1e9, "%.4g").c_str(), cell(run, "u_max_abs_v", 1.0, "%.3g").c_str(),
                     timing_cell(run, &Timing::p50_ns).c_str(), timing_cell(run, &Timing::p99_ns).c_str(),

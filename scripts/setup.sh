@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libboost-dev
   libbenchmark-dev googletest libgtest-dev libgmock-dev
   libcli11-dev
+  gnuplot-nox
 )
 if [ "${CTRLBENCH_WITH_TOOLS:-0}" = 1 ]; then
   packages+=(libbenchmark-tools)

@@ -1,0 +1,50 @@
+#include "bench/html_job.hpp"
+
+#include <fstream>
+
+#include "bench/hysteresis_loop.hpp"
+#include "bench/runner.hpp"
+#include "reports/html_report.hpp"
+
+namespace ctrlbench {
+
+void render_html(const report::Report& r, const Registries& reg, const std::filesystem::path& out_dir,
+                 const std::string& traces_dir, Progress& progress) {
+  namespace fs = std::filesystem;
+  nlohmann::json suite_json = r.suite;
+  const nlohmann::json as_run = suite_json.value("as_run", nlohmann::json::object());
+  suite_json.erase("as_run");
+  const Suite suite = parse_suite(suite_json, "the report's suite", reg);
+
+  // Traces made only for the page are removed once it is drawn: the figures keep what they
+  // show, decimated, and the page stays a few MB.
+  const bool own_traces = traces_dir.empty();
+  report::HtmlInputs in;
+  in.traces_dir = own_traces ? out_dir / ".traces" : fs::path(traces_dir);
+  if (own_traces) {
+    RunOptions opt;
+    opt.traces_dir = in.traces_dir.string();
+    opt.timing = false;
+    opt.full = as_run.value("full", false);
+    opt.filter = as_run.value("filter", std::string());
+    run_suite(suite, reg, opt, progress);
+  }
+  // Figure 1 for every plant of the suite: 0 → 10 V → 0 at 1 Hz, the loop of the 40th period.
+  fs::create_directories(in.traces_dir);
+  for (const ComponentSpec& p : suite.plants) {
+    auto plant = reg.plants.create(p.name, effective_params(p, as_run.value("full", false)));
+    const HysteresisLoop loop = measure_hysteresis_loop(*plant, 10.0, 1.0, 1e-5, 10);
+    const fs::path csv = in.traces_dir / ("hysteresis_" + report::file_stem(p.display()) + ".csv");
+    std::ofstream os(csv);
+    loop.trace.write_csv(os, loop.last_period_begin);
+    in.hysteresis.push_back({p.display(), csv});
+  }
+  report::write_html_report(r, in, out_dir);
+  if (own_traces) {
+    fs::remove_all(in.traces_dir);
+  } else {
+    for (const auto& [plant, csv] : in.hysteresis) fs::remove(csv);
+  }
+}
+
+}  // namespace ctrlbench
