@@ -73,6 +73,15 @@ int run_demo(const Registries& reg, const std::string& plant_name, double amplit
   return 0;
 }
 
+// A report that cannot be read is bad input (exit 2), like a bad suite.
+report::Report read_report_or_fail(const std::string& path) {
+  try {
+    return report::read_report(path);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError(e.what());
+  }
+}
+
 struct RunArgs {
   std::string suite;
   std::string out = "reports/latest.json";
@@ -244,12 +253,7 @@ int main(int argc, char** argv) {
     }
     if (*demo) return run_demo(reg, plant_name, amplitude_v, dt_s, csv);
     if (*page) {
-      report::Report r;
-      try {
-        r = report::read_report(page_in);
-      } catch (const std::runtime_error& e) {
-        throw ConfigError(e.what());
-      }
+      const report::Report r = read_report_or_fail(page_in);
       Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
       render_html(r, reg, page_out, "", progress);
       std::cout << "page: " << (std::filesystem::path(page_out) / "index.html").string() << "\n";
@@ -281,12 +285,7 @@ int main(int argc, char** argv) {
       return c.regressed() ? 1 : 0;
     }
     if (*reproduce) {
-      report::Report r;
-      try {
-        r = report::read_report(repro_in);
-      } catch (const std::runtime_error& e) {
-        throw ConfigError(e.what());
-      }
+      const report::Report r = read_report_or_fail(repro_in);
       std::ostringstream text;
       report::write_reproduction(text, r, repro_in);
       const std::filesystem::path out(repro_out);

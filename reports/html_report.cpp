@@ -99,11 +99,7 @@ void write_figure(const fs::path& dir, const std::string& name, const std::strin
 }
 
 std::string cell(const Run& run, const char* key, double scale, const char* fmt) {
-  const auto it = run.metrics.find(key);
-  if (it == run.metrics.end() || !std::isfinite(it->second)) return "–";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, fmt, it->second * scale);
-  return buf;
+  return format_metric(run, key, scale, fmt, "–");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -140,6 +141,14 @@ std::string row_label(const Run& run) {
   const auto p = id_parts(run.id);
   if (p.size() < 3) return run.id;
   return p[0] + "/" + p[1] + (p.size() > 3 ? "/" + p[3] : "");
+}
+
+std::string format_metric(const Run& run, const char* key, double scale, const char* fmt, const char* missing) {
+  const auto it = run.metrics.find(key);
+  if (it == run.metrics.end() || !std::isfinite(it->second)) return missing;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, fmt, it->second * scale);
+  return buf;
 }
 
 std::string file_stem(const std::string& id) {

@@ -71,6 +71,10 @@ std::vector<std::string> id_parts(const std::string& id);
 std::string reference_label(const Run& run);
 /// The id without the reference: what tells the rows of one reference apart.
 std::string row_label(const Run& run);
+/// A metric of `run` times `scale` in printf format `fmt`, or `missing` where it does not
+/// apply or has no value: the cells of the summary and of the HTML tables.
+std::string format_metric(const Run& run, const char* key, double scale, const char* fmt, const char* missing = "-");
+
 /// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name.
 std::string file_stem(const std::string& id);
 

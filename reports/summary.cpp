@@ -8,13 +8,8 @@
 namespace ctrlbench::report {
 namespace {
 
-// "—" for a metric that does not apply or has no value, else the value scaled.
 std::string cell(const Run& run, const char* key, double scale, const char* fmt) {
-  const auto it = run.metrics.find(key);
-  if (it == run.metrics.end() || !std::isfinite(it->second)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, fmt, it->second * scale);
-  return buf;
+  return format_metric(run, key, scale, fmt);
 }
 
 std::string timing_cell(const Run& run, double Timing::*field) {

@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/run_command.hpp"
 #include "reports/report.hpp"
 
 namespace {
@@ -19,20 +20,9 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string output;  // stdout and stderr
-};
+using Result = ctrlbench::testing::CommandResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(CTRLBENCH_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result run(const std::string& args) { return ctrlbench::testing::run_command(std::string(CTRLBENCH_EXE) + " " + args); }
 
 class Cli : public ::testing::Test {
  protected:

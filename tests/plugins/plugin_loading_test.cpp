@@ -13,6 +13,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/run_command.hpp"
 #include "reports/report.hpp"
 
 namespace {
@@ -21,19 +22,10 @@ using ::testing::AllOf;
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = ctrlbench::testing::CommandResult;
 
 Result run(const std::string& args, const std::string& env = "") {
-  const std::string cmd = env + " " + std::string(CTRLBENCH_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (pipe && fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  const int status = pipe ? pclose(pipe) : -1;
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return ctrlbench::testing::run_command(env + " " + std::string(CTRLBENCH_EXE) + " " + args);
 }
 
 TEST(Plugins, AGoodPluginAddsEntriesListedWithTheirOrigin) {
