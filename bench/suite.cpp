@@ -53,7 +53,7 @@ ParamValues settings(const ParamSpecs& specs, const nlohmann::json& j, const std
 
 template <class R>
 std::vector<ComponentSpec> components(const nlohmann::json& j, const char* key, const R& registry,
-                                      const std::string& source, bool full_check) {
+                                      const std::string& source) {
   if (!j.contains(key)) fail(source, key, "missing; expected a list of {\"name\": ..., \"params\": {...}}");
   const auto& list = j.at(key);
   if (!list.is_array()) fail(source, key, "expected a list, got " + kind_of(list));
@@ -82,10 +82,8 @@ std::vector<ComponentSpec> components(const nlohmann::json& j, const char* key, 
     const ComponentSpec& c = out.back();
     try {
       const auto& entry = registry.get(c.name);
-      if (full_check) {
-        validate_params(entry.specs, effective_params(c, true), c.name);
-        validate_params(entry.specs, effective_params(c, false), c.name);
-      }
+      validate_params(entry.specs, effective_params(c, true), c.name);
+      validate_params(entry.specs, effective_params(c, false), c.name);
     } catch (const ConfigError& err) {
       fail(source, path, err.what());
     }
@@ -128,10 +126,9 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
   s.source = source;
   s.as_given = j;
   s.name = string_at(j, "name", source, "", true);
-  s.controllers = components(j, "controllers", reg.controllers, source, true);
-  // A plant's integrator may come from sim.integrator: checked once that is known.
-  s.plants = components(j, "plants", reg.plants, source, true);
-  s.references = components(j, "references", reg.references, source, true);
+  s.controllers = components(j, "controllers", reg.controllers, source);
+  s.plants = components(j, "plants", reg.plants, source);
+  s.references = components(j, "references", reg.references, source);
 
   const ParamSpecs sim_specs = {
       ParamSpec::number("dt_s", 1e-8, "s", Range::positive(), "control period"),

@@ -135,7 +135,7 @@ TimingResult time_steps(Controller& controller, const NominalModel& model, doubl
       const std::uint64_t a = clock.start();
       for (std::size_t i = k * per_block; i < (k + 1) * per_block; ++i) sink += controller.step(inputs[i]);
       const std::uint64_t b = clock.stop();
-      const double ns_block = std::max(0.0, clock.ns(b - a) - clock.ns(static_cast<std::uint64_t>(clock.overhead_ticks())));
+      const double ns_block = std::max(0.0, clock.ns(b - a) - r.clock_overhead_ns);
       block_ns[k] = ns_block / static_cast<double>(per_block);
       total += ns_block;
     }

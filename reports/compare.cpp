@@ -34,7 +34,8 @@ Policy Policy::builtin() {
   Policy p;
   // Errors, integrals, transients and control effort: lower is better. Tolerances absorb the
   // last bits a different compiler or flag may change; a real change is far larger.
-  p.rules = {rule("time_at_max_s", Direction::ignore),
+  p.rules = {rule("timing", Direction::lower),
+             rule("time_at_max_s", Direction::ignore),
              rule("stairs", Direction::ignore),
              rule("stairs_settled", Direction::higher),
              rule("within_half_stair_fraction", Direction::higher),
@@ -44,8 +45,6 @@ Policy Policy::builtin() {
              rule("i[as]e", Direction::lower, 1e-24),
              rule("itae", Direction::lower, 1e-24),
              rule("*", Direction::lower, 1e-12)};
-  Rule timing = rule("timing", Direction::lower);
-  p.rules.insert(p.rules.begin(), timing);
   return p;
 }
 

@@ -72,14 +72,15 @@ std::string header(const fs::path& svg, const std::string& xlabel, const std::st
   return gp.str();
 }
 
-// One line per curve of column expression `y` against time in ms.
-std::string plot_lines(const std::vector<Curve>& curves, const std::string& y, bool with_reference) {
+// One line per curve of column expression `y` against time in ms, after the reference drawn
+// with the expression `reference` when it is not empty.
+std::string plot_lines(const std::vector<Curve>& curves, const std::string& y, const std::string& reference = "") {
   std::ostringstream gp;
   gp << "plot ";
   bool first = true;
-  if (with_reference && !curves.empty()) {
-    gp << gp_quote(curves[0].csv.string()) << " every " << curves[0].stride
-       << "::1 using ($1*1e3):($2*1e6) with lines lw 2 dt 2 lc rgb '#444444' title 'reference' noenhanced";
+  if (!reference.empty() && !curves.empty()) {
+    gp << gp_quote(curves[0].csv.string()) << " every " << curves[0].stride << "::1 using ($1*1e3):(" << reference
+       << ") with lines lw 2 dt 2 lc rgb '#444444' title 'reference' noenhanced";
     first = false;
   }
   for (const Curve& c : curves) {
@@ -169,14 +170,14 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
     const std::string stem = file_stem(ref);
     write_figure(fig, stem + "_y", header(fig / (stem + "_y.svg"), "time (ms)", "position (µm)") +
                                        "set title " + gp_quote("output over the reference") + " noenhanced\n" +
-                                       plot_lines(curves, "$3*1e6", true));
+                                       plot_lines(curves, "$3*1e6", "$2*1e6"));
     write_figure(fig, stem + "_e", header(fig / (stem + "_e.svg"), "time (ms)", "tracking error y − r (nm)") +
-                                       "set title " + gp_quote("tracking error") + " noenhanced\n" + plot_lines(curves, "$4*1e9", false));
+                                       "set title " + gp_quote("tracking error") + " noenhanced\n" + plot_lines(curves, "$4*1e9"));
     write_figure(fig, stem + "_elog", header(fig / (stem + "_elog.svg"), "time (ms)", "|y − r| (nm)") +
                                           "set logscale y\nset format y '10^{%L}'\nset title " + gp_quote("tracking error, magnitude") +
-                                          "\n" + plot_lines(curves, "abs($4)>0 ? abs($4)*1e9 : 1/0", false));
+                                          "\n" + plot_lines(curves, "abs($4)>0 ? abs($4)*1e9 : 1/0"));
     write_figure(fig, stem + "_u", header(fig / (stem + "_u.svg"), "time (ms)", "control u (V)") + "set title " +
-                                       gp_quote("control signal") + " noenhanced\n" + plot_lines(curves, "$5", false));
+                                       gp_quote("control signal") + " noenhanced\n" + plot_lines(curves, "$5"));
     body << "<figure><img src=\"fig/" << stem << "_y.svg\" alt=\"output of every controller over " << html_escape(ref)
          << "\"></figure>\n<figure><img src=\"fig/" << stem << "_e.svg\" alt=\"tracking error\"></figure>\n"
          << "<figure><img src=\"fig/" << stem << "_elog.svg\" alt=\"tracking error magnitude\"></figure>\n"
@@ -186,11 +187,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       std::snprintf(range, sizeof range, "set xrange [0:%g]\n", 3 * dwell * 1e3);
       write_figure(fig, stem + "_zoom", header(fig / (stem + "_zoom.svg"), "time (ms)", "position (nm)") + range +
                                             "set title " + gp_quote("the first three stairs") + " noenhanced\n" +
-                                            [&] {
-                                              std::string p = plot_lines(curves, "$3*1e9", true);
-                                              const auto at = p.find("($2*1e6)");
-                                              return at == std::string::npos ? p : p.replace(at, 8, "($2*1e9)");
-                                            }());
+                                            plot_lines(curves, "$3*1e9", "$2*1e9"));
       body << "<figure><img src=\"fig/" << stem << "_zoom.svg\" alt=\"zoom on the first stairs\"></figure>\n";
     }
     body << "</section>\n";
