@@ -9,26 +9,6 @@
 #include "core/params.hpp"
 
 namespace ctrlbench {
-namespace {
-
-// (1 − e^(−x))/x for x ≥ 0: the exact gain of dh/dq = a − c·h over q, divided by q.
-// A ZOH input at a short period moves by small increments (x ≈ 1e-5 in closed loop at
-// 10 ns), where the series 1 − x/2 + x²/6 − x³/24 + x⁴/120 is exact to rounding
-// (remainder ≤ x⁵/720 < 2e-18 below 1e-3) and costs a few multiply-adds instead of an
-// expm1 and a division. It sits on the loop's critical path (u → h → x → y → u), so it is
-// evaluated in Estrin's form, three operations deep instead of Horner's eight.
-double one_minus_exp_ratio(double x) noexcept {
-  if (x < 1e-3) {
-    constexpr double c1 = -1.0 / 2, c2 = 1.0 / 6, c3 = -1.0 / 24, c4 = 1.0 / 120;
-    const double x2 = x * x;
-    return (1.0 + c1 * x) + x2 * ((c2 + c3 * x) + x2 * c4);
-  }
-  return -std::expm1(-x) / x;
-}
-// log(1 + x)/x, continuous at 0.
-double log1p_ratio(double x) noexcept { return x == 0.0 ? 1.0 : std::log1p(x) / x; }
-
-}  // namespace
 
 BoucWen::BoucWen(const BoucWenParams& p) : p_(p) {
   require_in("bouc_wen.alpha", p.alpha, Range::positive());
@@ -40,30 +20,6 @@ BoucWen::BoucWen(const BoucWenParams& p) : p_(p) {
   ad_ = p.alpha * p.d;
   bound_ = std::pow(ad_ / (p.beta + p.gamma), 1.0 / p.n);
   closed_form_ = p.n == 1.0;
-}
-
-// dh/dq = α·d − β·h − γ·|h| for q ≥ 0 (increasing input, n = 1). On h < 0 the decay rate is
-// c = β − γ ≥ 0 and h rises through zero after q0 = log(1 − c·h/(α·d))/c; on h ≥ 0 it is
-// β + γ and h approaches the bound α·d/(β + γ).
-double BoucWen::rise(double h, double q) const noexcept {
-  if (h < 0.0) {
-    const double c = p_.beta - p_.gamma;
-    // h rises monotonically, so it has not crossed zero iff the end value is still negative;
-    // only a crossing needs q0 (and its logarithm).
-    const double end = h + (ad_ - c * h) * q * one_minus_exp_ratio(c * q);
-    if (end < 0.0) return end;
-    const double q0 = (-h / ad_) * log1p_ratio(-c * h / ad_);
-    q = std::max(q - q0, 0.0);
-    h = 0.0;
-  }
-  const double c = p_.beta + p_.gamma;
-  return h + (ad_ - c * h) * q * one_minus_exp_ratio(c * q);
-}
-
-double BoucWen::jump_closed_form(double h, double du) const noexcept {
-  if (du > 0.0) return rise(h, du);
-  if (du < 0.0) return -rise(-h, -du);  // the law is odd in (h, u)
-  return h;
 }
 
 double BoucWen::slope(double h, double direction) const noexcept {

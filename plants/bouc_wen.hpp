@@ -7,6 +7,10 @@
 /// q from 0 to |Δu|, s = sgn(Δu). For n = 1 this is linear in h on either side of h = 0 and has
 /// a closed form; for any n it is integrated in q with Boost.Odeint.
 
+#include <algorithm>
+
+#include "plants/exp_ratios.hpp"
+
 namespace ctrlbench {
 
 struct BoucWenParams {
@@ -27,7 +31,7 @@ class BoucWen {
   double jump(double h, double du) const noexcept {
     return closed_form_ ? jump_closed_form(h, du) : jump_odeint(h, du);
   }
-  /// The closed form; exact for n = 1 only.
+  /// The closed form; exact for n = 1 only. Inline: it is on the closed loop's critical path.
   double jump_closed_form(double h, double du) const noexcept;
   /// Adaptive Dormand-Prince in q (tolerance 1e-12 of the bound); any n.
   double jump_odeint(double h, double du) const noexcept;
@@ -51,5 +55,29 @@ class BoucWen {
   double bound_;
   bool closed_form_;
 };
+
+// dh/dq = α·d − β·h − γ·|h| for q ≥ 0 (increasing input, n = 1). On h < 0 the decay rate is
+// c = β − γ ≥ 0 and h rises through zero after q0 = log(1 − c·h/(α·d))/c; on h ≥ 0 it is
+// β + γ and h approaches the bound α·d/(β + γ).
+inline double BoucWen::rise(double h, double q) const noexcept {
+  if (h < 0.0) {
+    const double c = p_.beta - p_.gamma;
+    // h rises monotonically, so it has not crossed zero iff the end value is still negative;
+    // only a crossing needs q0 (and its logarithm).
+    const double end = h + (ad_ - c * h) * q * one_minus_exp_ratio(c * q);
+    if (end < 0.0) return end;
+    const double q0 = (-h / ad_) * log1p_ratio(-c * h / ad_);
+    q = std::max(q - q0, 0.0);
+    h = 0.0;
+  }
+  const double c = p_.beta + p_.gamma;
+  return h + (ad_ - c * h) * q * one_minus_exp_ratio(c * q);
+}
+
+inline double BoucWen::jump_closed_form(double h, double du) const noexcept {
+  if (du > 0.0) return rise(h, du);
+  if (du < 0.0) return -rise(-h, -du);  // the law is odd in (h, u)
+  return h;
+}
 
 }  // namespace ctrlbench

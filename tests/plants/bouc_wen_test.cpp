@@ -1,5 +1,6 @@
 // Bouc-Wen hysteresis, eq. (31), under a zero-order-hold input.
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -8,6 +9,7 @@
 
 #include "core/config_error.hpp"
 #include "plants/bouc_wen.hpp"
+#include "plants/exp_ratios.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -123,6 +125,39 @@ TEST(BoucWen, CrossesZeroWhereTheNegativeBranchSaysSo) {
     EXPECT_NEAR(bw.jump(h, q0), 0.0, 1e-15 * bw.bound()) << h;
     EXPECT_NEAR(bw.jump(-h, -q0), 0.0, 1e-15 * bw.bound()) << h;
   }
+}
+
+TEST(ExpRatios, Expm1IsExactlyMinusOneBeyondTheThreshold) {
+  // The skip of exp_ratios.hpp is exact only if the libm agrees: −1 on and beyond 37.43
+  // (densely near it, then log-uniformly to the largest double and at infinity) ...
+  for (double x = kExpm1IsMinusOneBeyond; x < kExpm1IsMinusOneBeyond + 1e-12;
+       x = std::nextafter(x, 100.0)) {
+    ASSERT_EQ(std::expm1(-x), -1.0) << x;
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> log10x(std::log10(kExpm1IsMinusOneBeyond), 308.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double x = std::pow(10.0, log10x(rng));
+    ASSERT_EQ(std::expm1(-x), -1.0) << x;
+  }
+  EXPECT_EQ(std::expm1(-std::numeric_limits<double>::infinity()), -1.0);
+  // ... and the bound is tight: at 54·ln 2 − 1e-5 the result is the double above −1.
+  EXPECT_EQ(std::expm1(-(54 * std::numbers::ln2 - 1e-5)), std::nextafter(-1.0, 0.0));
+  EXPECT_EQ(std::expm1(-37.42), std::nextafter(-1.0, 0.0));
+}
+
+TEST(ExpRatios, SkippingExpm1GivesTheSameBits) {
+  // one_minus_exp_ratio against its definition −expm1(−x)/x, bit for bit, on both sides of
+  // the threshold and of the series branch.
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> log10x(-12.0, 12.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double x = std::pow(10.0, log10x(rng));
+    if (x < 1e-3) continue;  // the series branch, exact to rounding but not bitwise
+    ASSERT_EQ(one_minus_exp_ratio(x), -std::expm1(-x) / x) << x;
+  }
+  EXPECT_EQ(one_minus_exp_ratio(std::numeric_limits<double>::infinity()), 0.0);
+  EXPECT_TRUE(std::isnan(one_minus_exp_ratio(std::nan(""))));
 }
 
 TEST(BoucWen, GeneralOrderStaysBoundedAndComposes) {
