@@ -24,14 +24,26 @@ std::vector<Sample> recorded(const Registries& reg, const std::string& controlle
   return record_inputs(*plant, *c, *ref, sim, kSamples);
 }
 
-void BM_ControllerStep(benchmark::State& state, const Registries& reg, const std::string& name) {
+// Throughput: the inputs are known in advance, so successive steps overlap in the core.
+// Latency (`latency`): each input's y depends on the last output (y + 0·u, the same value for
+// a finite u), so step k + 1 cannot start before step k ends, as in the closed loop. The
+// dependency itself adds a multiply and an add (≈ 2 ns) to each step.
+void BM_ControllerStep(benchmark::State& state, const Registries& reg, const std::string& name, bool latency) {
   const std::vector<Sample> inputs = recorded(reg, name);
   auto c = reg.controllers.create(name, nullptr);
   auto plant = reg.plants.create("li2014", nullptr);
   c->reset(plant->nominal(), kTs);
   std::size_t i = 0;
+  double u = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(c->step(inputs[i]));
+    if (latency) {
+      Sample x = inputs[i];
+      x.y += 0.0 * u;
+      u = c->step(x);
+    } else {
+      u = c->step(inputs[i]);
+    }
+    benchmark::DoNotOptimize(u);
     if (++i == inputs.size()) i = 0;
   }
   state.SetItemsProcessed(state.iterations());
@@ -94,19 +106,23 @@ void BM_TsmPowers(benchmark::State& state, const Registries& reg, bool shared) {
 
 namespace ctrlbench {
 
-// One benchmark per registered controller (built-ins and loaded plugins), and the closed
-// loop of the paper's controller and of the cheapest baseline.
+// Per registered controller (built-ins and loaded plugins): step() in throughput and in
+// latency mode, and the closed loop on li2014.
 void register_controller_benchmarks(const Registries& reg) {
   for (const auto& e : reg.controllers.entries()) {
-    benchmark::RegisterBenchmark(("BM_ControllerStep/" + e.name).c_str(),
-                                 [&reg, name = e.name](benchmark::State& s) { BM_ControllerStep(s, reg, name); });
+    for (const bool latency : {false, true}) {
+      benchmark::RegisterBenchmark(("BM_ControllerStep/" + e.name + (latency ? "/latency" : "")).c_str(),
+                                   [&reg, name = e.name, latency](benchmark::State& s) {
+                                     BM_ControllerStep(s, reg, name, latency);
+                                   });
+    }
   }
   benchmark::RegisterBenchmark("BM_TsmPowers/straightforward_three_pow",
                                [&reg](benchmark::State& s) { BM_TsmPowers(s, reg, false); });
   benchmark::RegisterBenchmark("BM_TsmPowers/shared", [&reg](benchmark::State& s) { BM_TsmPowers(s, reg, true); });
-  for (const char* c : {"tsm_smdo", "pid"}) {
-    benchmark::RegisterBenchmark((std::string("BM_ClosedLoop/") + c + "/li2014").c_str(),
-                                 [&reg, name = std::string(c)](benchmark::State& s) { BM_ClosedLoop(s, reg, name); })
+  for (const auto& e : reg.controllers.entries()) {
+    benchmark::RegisterBenchmark(("BM_ClosedLoop/" + e.name + "/li2014").c_str(),
+                                 [&reg, name = e.name](benchmark::State& s) { BM_ClosedLoop(s, reg, name); })
         ->Unit(benchmark::kMillisecond);
   }
 }
