@@ -153,13 +153,17 @@ CaseOutput run_case_isolated(const Suite& s, const Case& c, const Registries& re
 report::Timing to_report(const TimingResult& t) {
   return {t.samples, t.min_ns, t.p50_ns, t.p90_ns, t.p99_ns, t.p999_ns, t.max_ns, t.mean_ns,
           t.batch_mean_ns, t.budget_ns, t.meets_budget, t.max_rate_hz, t.clock_overhead_ns,
-          t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition, t.sketch_ns};
+          t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition, t.sketch_ns, {}};
 }
 
 }  // namespace
 
 report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions& opt, Progress& progress) {
-  const std::vector<Case> cases = expand_cases(s, opt.filter);
+  return run_cases(s, expand_cases(s, opt.filter), reg, opt, progress);
+}
+
+report::Report run_cases(const Suite& s, const std::vector<Case>& cases, const Registries& reg, const RunOptions& opt,
+                         Progress& progress) {
   if (!opt.traces_dir.empty()) std::filesystem::create_directories(opt.traces_dir);
   std::vector<CaseOutput> outputs(cases.size());
 
@@ -219,6 +223,10 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
   }
 
   r.context.update(report::build_context());
+  // Where each run was timed: a merge of shards from several hosts keeps it per run.
+  for (auto& o : outputs) {
+    if (o.run.timing) o.run.timing->host = r.context.at("host").get<std::string>();
+  }
   r.suite = s.as_given;
   r.suite["as_run"] = {{"source", s.source}, {"full", opt.full}, {"filter", opt.filter},
                        {"threads", threads}, {"cases", cases.size()}};

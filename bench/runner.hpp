@@ -24,6 +24,10 @@ struct RunOptions {
 
 report::Report run_suite(const Suite& suite, const Registries& registries, const RunOptions& options,
                          Progress& progress);
+/// The same for the given cases only (a shard of `expand_cases`); `options.filter` is recorded
+/// but not applied again.
+report::Report run_cases(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
+                         const RunOptions& options, Progress& progress);
 
 
 }  // namespace ctrlbench

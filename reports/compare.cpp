@@ -125,6 +125,11 @@ double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b
   return std::erfc(std::max(z, 0.0) / std::sqrt(2.0));
 }
 
+std::string timing_host(const Report& r, const Run& run) {
+  if (run.timing && !run.timing->host.empty()) return run.timing->host;
+  return r.context.is_object() ? r.context.value("host", std::string("unknown")) : "unknown";
+}
+
 Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize) {
   Comparison c;
   std::map<std::string, const Run*> by_key;
@@ -180,6 +185,10 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
       if (!rule || rule->direction == Direction::ignore) continue;
       const double mb = mean(b.timing->sketch_ns), mn = mean(n.timing->sketch_ns);
       if (mb <= 0) continue;
+      if (const std::string hb = timing_host(base, b), hn = timing_host(next, n); hb != hn) {
+        c.timed_on_other_hosts.push_back(b.id + ": " + hb + " -> " + hn);
+        if (!normalize) continue;
+      }
       Change ch{b.id, "timing (mean step, ns)", mb, mn, mn / mb, cal_ratio > 0 ? mn / mb / cal_ratio : 0.0,
                 mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns), ""};
       const double judged = normalize && cal_ratio > 0 ? ch.normalized_ratio : ch.ratio;
@@ -213,6 +222,13 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
   }
   for (const auto& id : c.missing) os << (md ? "- " : "") << "missing in the new report: " << id << "\n";
   for (const auto& id : c.added) os << (md ? "- " : "") << "new in the new report: " << id << "\n";
+  if (!c.timed_on_other_hosts.empty()) {
+    os << (md ? "\n**" : "") << "WARNING: " << c.timed_on_other_hosts.size()
+       << " run(s) timed on different hosts: raw per-step times of two machines are not comparable. Without "
+          "--normalize their timing was not judged; with it, only by the calibration-normalised ratio."
+       << (md ? "**" : "") << "\n";
+    for (const auto& what : c.timed_on_other_hosts) os << (md ? "- " : "  ") << what << "\n";
+  }
   os << (c.regressed() ? "REGRESSED\n" : "ok: nothing regressed\n");
 }
 
@@ -223,7 +239,8 @@ nlohmann::json to_json(const Comparison& c) {
                        {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
                        {"verdict", ch.verdict}});
   }
-  return {{"changes", changes}, {"missing", c.missing}, {"added", c.added}, {"regressed", c.regressed()}};
+  return {{"changes", changes}, {"missing", c.missing}, {"added", c.added},
+          {"timed_on_other_hosts", c.timed_on_other_hosts}, {"regressed", c.regressed()}};
 }
 
 }  // namespace ctrlbench::report

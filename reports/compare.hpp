@@ -50,13 +50,20 @@ struct Comparison {
   std::vector<Change> changes;
   std::vector<std::string> missing;  ///< in the base, not in the new report
   std::vector<std::string> added;    ///< in the new report, not in the base
+  /// Runs whose timing was not judged: timed on two hosts ("id: HOST -> HOST"), without
+  /// `normalize`. Raw per-step times of two machines say nothing about a change.
+  std::vector<std::string> timed_on_other_hosts;
   bool regressed() const;
 };
 
 enum class Scope { all, accuracy, timing };
 
-/// `normalize`: judge timing on ratios divided by the calibration kernels' ratio.
+/// `normalize`: judge timing on ratios divided by the calibration kernels' ratio (the only
+/// timing judged across hosts).
 Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize);
+
+/// The host where `run` of `r` was timed: its timing's, else the report's context's.
+std::string timing_host(const Report& r, const Run& run);
 
 /// Two-sided p-value of the Mann-Whitney U test (normal approximation, tie-corrected).
 double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b);

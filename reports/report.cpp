@@ -28,7 +28,7 @@ nlohmann::json to_json(const Timing& t) {
           {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
           {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns},
           {"repetitions", t.repetitions}, {"p999_ns_worst_repetition", t.p999_ns_worst_repetition},
-          {"sketch_ns", t.sketch_ns}};
+          {"sketch_ns", t.sketch_ns}, {"host", t.host}};
 }
 
 Timing timing_from_json(const nlohmann::json& j) {
@@ -50,6 +50,7 @@ Timing timing_from_json(const nlohmann::json& j) {
   t.repetitions = j.value("repetitions", std::size_t{0});
   t.p999_ns_worst_repetition = number(j.value("p999_ns_worst_repetition", nlohmann::json(0.0)));
   t.sketch_ns = j.value("sketch_ns", std::vector<double>{});
+  t.host = j.value("host", std::string());
   return t;
 }
 
@@ -96,8 +97,10 @@ Run run_from_json(const nlohmann::json& rj) {
 nlohmann::json to_json(const Report& r) {
   nlohmann::json runs = nlohmann::json::array();
   for (const Run& run : r.runs) runs.push_back(to_json(run));
-  return {{"schema", kSchema}, {"schema_version", kSchemaVersion}, {"context", r.context},
-          {"suite", r.suite},  {"runs", runs}};
+  nlohmann::json j = {{"schema", kSchema}, {"schema_version", kSchemaVersion}, {"context", r.context},
+                      {"suite", r.suite},  {"runs", runs}};
+  if (!r.shard.is_null()) j["shard"] = r.shard;
+  return j;
 }
 
 Report from_json(const nlohmann::json& j, const std::string& source) {
@@ -114,6 +117,7 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
     r.context = j.at("context");
     r.suite = j.at("suite");
     for (const auto& rj : j.at("runs")) r.runs.push_back(run_from_json(rj));
+    r.shard = j.value("shard", nlohmann::json());
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(source + ": malformed report: " + e.what());

@@ -29,6 +29,7 @@ struct Timing {
   std::size_t repetitions = 0;
   double p999_ns_worst_repetition = 0;
   std::vector<double> sketch_ns;  ///< per-step means of 200 consecutive blocks of steps
+  std::string host;               ///< where it was timed (empty in reports that predate it)
 };
 
 struct Run {
@@ -53,6 +54,7 @@ struct Report {
   nlohmann::json context;  ///< date, host, cpu, cores, compiler, flags, build_type, version, git_sha
   nlohmann::json suite;    ///< as run
   std::vector<Run> runs;
+  nlohmann::json shard;    ///< null, or which shard of which suite this is (bench/shard.hpp)
 };
 
 nlohmann::json to_json(const Report& r);

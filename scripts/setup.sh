@@ -8,7 +8,7 @@ packages=(
   build-essential cmake
   libeigen3-dev nlohmann-json3-dev libboost-dev
   libbenchmark-dev googletest libgtest-dev libgmock-dev
-  libcli11-dev
+  libcli11-dev libssl-dev
   gnuplot-nox
 )
 if [ "${CTRLBENCH_WITH_TOOLS:-0}" = 1 ]; then

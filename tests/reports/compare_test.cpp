@@ -1,6 +1,7 @@
 // The CI gate: what alarms and what does not.
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -130,6 +131,29 @@ TEST(Compare, NormalisationDividesOutTheMachine) {
   EXPECT_TRUE(compare(a, b, Policy::builtin(), Scope::timing, false).regressed());
   const Comparison normalised = compare(a, b, Policy::builtin(), Scope::timing, true);
   EXPECT_FALSE(normalised.regressed());
+}
+
+TEST(Compare, TimingOfTwoHostsIsNotJudgedRawAndSaysSo) {
+  // 30 % slower, but measured on another machine (a shard run elsewhere): no verdict on raw
+  // times, a warning naming the run and both hosts; --normalize still judges.
+  Report a = report({run("pid", 1e-8, sketch(50, 7))});
+  Report b = report({run("pid", 1e-8, sketch(65, 8))});
+  a.runs[0].timing->host = "node1";
+  b.runs[0].timing->host = "node2";
+  a.context = {{"calibration_kernel_ns", 1000.0}};
+  b.context = {{"calibration_kernel_ns", 1000.0}};
+  const Comparison raw = compare(a, b, Policy::builtin(), Scope::timing, false);
+  EXPECT_FALSE(raw.regressed());
+  ASSERT_EQ(raw.timed_on_other_hosts.size(), 1u);
+  EXPECT_EQ(raw.timed_on_other_hosts[0], "pid/li2014/step_1um: node1 -> node2");
+  std::ostringstream text;
+  write_text(text, raw, false);
+  EXPECT_THAT(text.str(), HasSubstr("WARNING: 1 run(s) timed on different hosts"));
+  EXPECT_TRUE(compare(a, b, Policy::builtin(), Scope::timing, true).regressed());
+  // The run's own host counts, the report's context only where a run has none.
+  b.runs[0].timing->host = "";
+  b.context["host"] = "node1";
+  EXPECT_TRUE(compare(a, b, Policy::builtin(), Scope::timing, false).regressed());
 }
 
 TEST(Compare, MannWhitneyOnKnownSamples) {

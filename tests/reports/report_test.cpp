@@ -28,7 +28,7 @@ Report sample() {
   a.status = "ok";
   a.integrator = "exact";
   a.metrics = {{"rmse_m", 6.3e-8}, {"settling_time_s", std::nan("")}};
-  a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70, {18.0, 22.0}};
+  a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70, {18.0, 22.0}, "node1"};
   a.steps = 500000;
   a.wall_s = 0.05;
   Run b = a;
@@ -57,6 +57,7 @@ TEST(Report, RoundTripsThroughJson) {
   EXPECT_EQ(back.runs[0].metrics.at("rmse_m"), 6.3e-8);
   EXPECT_TRUE(std::isnan(back.runs[0].metrics.at("settling_time_s")));
   EXPECT_EQ(back.runs[0].timing->p999_ns, 50);
+  EXPECT_EQ(back.runs[0].timing->host, "node1");
   EXPECT_EQ(back.runs[0].seed, 7u);
   EXPECT_EQ(back.runs[1].status, "diverged");
   EXPECT_EQ(back.runs[1].diverged_at_s, 1e-4);

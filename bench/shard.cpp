@@ -1,0 +1,141 @@
+#include "bench/shard.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+#include <numeric>
+#include <queue>
+
+#include <openssl/evp.h>
+
+#include "bench/simulate.hpp"
+#include "core/build_info.hpp"
+#include "core/config_error.hpp"
+
+namespace ctrlbench {
+namespace {
+
+std::size_t parse_count(const std::string& text, std::string_view part) {
+  std::size_t v = 0;
+  const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+  if (part.empty() || ec != std::errc() || end != part.data() + part.size()) {
+    throw ConfigError("--shard \"" + text + "\": expected I/N with decimal integers 0 <= I < N, e.g. 0/4");
+  }
+  return v;
+}
+
+std::string sha256_hex(const std::string& bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int size = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), digest, &size, EVP_sha256(), nullptr) != 1) {
+    throw std::runtime_error("SHA-256 of the suite failed (OpenSSL)");
+  }
+  std::string hex;
+  char byte[3];
+  for (unsigned int i = 0; i < size; ++i) {
+    std::snprintf(byte, sizeof byte, "%02x", digest[i]);
+    hex += byte;
+  }
+  return hex;
+}
+
+}  // namespace
+
+ShardSpec parse_shard_spec(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) {
+    throw ConfigError("--shard \"" + text + "\": expected I/N with decimal integers 0 <= I < N, e.g. 0/4");
+  }
+  const std::string_view whole(text);
+  const ShardSpec spec{parse_count(text, whole.substr(0, slash)), parse_count(text, whole.substr(slash + 1))};
+  if (spec.count < 1 || spec.count > kMaxShards) {
+    throw ConfigError("--shard \"" + text + "\": N = " + std::to_string(spec.count) + " is outside [1, " +
+                      std::to_string(kMaxShards) + "]");
+  }
+  if (spec.index >= spec.count) {
+    throw ConfigError("--shard \"" + text + "\": I = " + std::to_string(spec.index) + " is outside [0, " +
+                      std::to_string(spec.count - 1) + "] (shards are numbered from 0)");
+  }
+  return spec;
+}
+
+std::vector<long long> work_steps(const Suite& s, const std::vector<Case>& cases, const Registries& reg, bool full) {
+  std::vector<long long> steps;
+  steps.reserve(cases.size());
+  SimConfig sim;
+  sim.dt_s = s.sim.dt_s;
+  sim.duration_s = s.sim.duration_s;
+  for (const Case& c : cases) {
+    const ComponentSpec& rs = s.references[c.reference];
+    try {
+      steps.push_back(std::max(1LL, step_count(sim, *reg.references.create(rs.name, effective_params(rs, full)))));
+    } catch (const std::exception&) {  // the run reports it; here it only weighs nothing
+      steps.push_back(1);
+    }
+  }
+  return steps;
+}
+
+std::vector<std::size_t> partition_by_steps(const std::vector<long long>& steps, std::size_t count) {
+  std::vector<std::size_t> order(steps.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return steps[a] > steps[b]; });
+  // Min-heap of (load, shard): the least loaded shard, the lowest index among equals.
+  using Load = std::pair<long long, std::size_t>;
+  std::priority_queue<Load, std::vector<Load>, std::greater<>> loads;
+  for (std::size_t k = 0; k < count; ++k) loads.push({0, k});
+  std::vector<std::size_t> shard_of(steps.size());
+  for (std::size_t i : order) {
+    auto [load, k] = loads.top();
+    loads.pop();
+    shard_of[i] = k;
+    loads.push({load + steps[i], k});
+  }
+  return shard_of;
+}
+
+std::vector<long long> shard_steps(const std::vector<long long>& steps, std::size_t count) {
+  const std::vector<std::size_t> shard_of = partition_by_steps(steps, count);
+  std::vector<long long> totals(count, 0);
+  for (std::size_t i = 0; i < steps.size(); ++i) totals[shard_of[i]] += steps[i];
+  return totals;
+}
+
+std::string suite_sha256(const Suite& s, const RunOptions& opt) {
+  // nlohmann's objects keep their keys sorted: the dump is canonical.
+  const nlohmann::json what = {{"suite", s.as_given}, {"full", opt.full}, {"filter", opt.filter}};
+  return sha256_hex(what.dump());
+}
+
+nlohmann::json build_identity() {
+  return {{"ctrlbench_version", build_info::kVersion}, {"git_sha", build_info::kGitSha},
+          {"compiler", build_info::kCompiler},         {"flags", build_info::kFlags},
+          {"build_type", build_info::kBuildType}};
+}
+
+report::Report run_shard(const Suite& s, const Registries& reg, const RunOptions& opt, ShardSpec spec,
+                         Progress& progress) {
+  const std::vector<Case> all = expand_cases(s, opt.filter);
+  const std::vector<long long> steps = work_steps(s, all, reg, opt.full);
+  const std::vector<std::size_t> shard_of = partition_by_steps(steps, spec.count);
+  std::vector<Case> mine;
+  std::vector<std::size_t> items;
+  long long my_steps = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (shard_of[i] != spec.index) continue;
+    mine.push_back(all[i]);
+    items.push_back(i);
+    my_steps += steps[i];
+  }
+  report::Report r = run_cases(s, mine, reg, opt, progress);
+  r.shard = {{"index", spec.index},
+             {"count", spec.count},
+             {"suite_sha256", suite_sha256(s, opt)},
+             {"build", build_identity()},
+             {"items", items},
+             {"total_items", all.size()},
+             {"steps", my_steps}};
+  return r;
+}
+
+}  // namespace ctrlbench

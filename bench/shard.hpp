@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// Shards: a suite's work items cut into N deterministic parts that any scheduler (Slurm, GNU
+/// parallel, a shell loop) runs as ordinary processes, each writing a shard report that
+/// `ctrlbench merge` (reports/merge.hpp) puts back together into the report one process
+/// would have written. The parts are balanced by simulated steps, not by count of items: a
+/// staircase of 1000 stairs is worth many steps of 1 µm.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/runner.hpp"
+
+namespace ctrlbench {
+
+/// Shard `index` of `count` (0 ≤ index < count).
+struct ShardSpec {
+  std::size_t index = 0;
+  std::size_t count = 1;
+};
+
+inline constexpr std::size_t kMaxShards = 100000;
+
+/// Parses "I/N" (decimal, 0 ≤ I < N ≤ kMaxShards). Throws ConfigError naming `text`.
+ShardSpec parse_shard_spec(const std::string& text);
+
+/// The number of control periods each case asks for (a case that cannot be configured counts
+/// one step: it fails at once when run).
+std::vector<long long> work_steps(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
+                                  bool full);
+
+/// The shard of each item: longest item first to the shard with the fewest steps so far (ties:
+/// the lower item index, the lower shard). Deterministic; each shard's total is within the
+/// largest item of every other's.
+std::vector<std::size_t> partition_by_steps(const std::vector<long long>& steps, std::size_t count);
+
+/// The steps of each shard under `partition_by_steps`.
+std::vector<long long> shard_steps(const std::vector<long long>& steps, std::size_t count);
+
+/// SHA-256 (hex) of what decides a suite's work: the suite as given, `full` and the filter.
+std::string suite_sha256(const Suite& suite, const RunOptions& options);
+
+/// What must be equal for shards to be merged: ctrlbench's version and the build (git sha,
+/// compiler, flags, build type).
+nlohmann::json build_identity();
+
+/// Runs shard `spec` of `suite`: the report of its items, with a "shard" block (index, count,
+/// suite_sha256, build, items: the items' indices among all, total_items, steps).
+report::Report run_shard(const Suite& suite, const Registries& registries, const RunOptions& options,
+                         ShardSpec spec, Progress& progress);
+
+}  // namespace ctrlbench

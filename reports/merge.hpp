@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// Merging shard reports (`ctrlbench run --shard I/N`, bench/shard.hpp) into the report one
+/// process would have written: the runs in the suite's order, their metrics as the shards
+/// computed them (bit for bit: a double survives its JSON round trip). Timing stays as
+/// measured where each shard ran; each run's timing names its host.
+
+#include <string>
+#include <vector>
+
+#include "reports/report.hpp"
+
+namespace ctrlbench::report {
+
+/// A shard report and the file it came from (named in errors).
+struct ShardInput {
+  std::string source;
+  Report report;
+};
+
+/// Checks that `shards` are shards 0..N−1 of one suite (same suite SHA-256 and count) from
+/// one build, each exactly once, whose items cover the suite's work items once each, and
+/// returns the merged report. Throws ConfigError naming the offending file (a report that is
+/// not a shard, a foreign or duplicate shard) or the missing shards.
+Report merge_shards(const std::vector<ShardInput>& shards);
+
+}  // namespace ctrlbench::report
