@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "reports/metric_table.hpp"
+
 namespace ctrlbench {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -132,6 +134,9 @@ Metrics MetricsAccumulator::finish() const {
     m["within_half_stair_fraction"] = static_cast<double>(within_half_stair_) / n;
     m["steady_state_error_m"] = in_window_tail_ ? tail_sum_ / static_cast<double>(in_window_tail_) : 0.0;
   }
+  // Every metric written is one the table describes (unit, direction, tolerance, format):
+  // a new metric without an entry fails here, in every test that runs it, not silently in compare.
+  for (const auto& [name, value] : m) report::metric(name);
   return m;
 }
 

@@ -1,2 +1,2 @@
-target_sources(ctrlbench_framework PRIVATE compare.cpp context.cpp html_report.cpp merge.cpp report.cpp reproduction.cpp
+target_sources(ctrlbench_framework PRIVATE compare.cpp context.cpp html_report.cpp merge.cpp metric_table.cpp report.cpp reproduction.cpp
   summary.cpp)

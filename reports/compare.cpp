@@ -32,19 +32,12 @@ double mean(const std::vector<double>& v) {
 
 Policy Policy::builtin() {
   Policy p;
-  // Errors, integrals, transients and control effort: lower is better. Tolerances absorb the
-  // last bits a different compiler or flag may change; a real change is far larger.
-  p.rules = {rule("timing", Direction::lower),
-             rule("time_at_max_s", Direction::ignore),
-             rule("stairs", Direction::ignore),
-             rule("stairs_settled", Direction::higher),
-             rule("within_half_stair_fraction", Direction::higher),
-             rule("steady_state_error_m", Direction::abs_lower, 1e-15),
-             rule("error_at_max_m", Direction::abs_lower, 1e-15),
-             rule("*_m", Direction::lower, 1e-15),
-             rule("i[as]e", Direction::lower, 1e-24),
-             rule("itae", Direction::lower, 1e-24),
-             rule("*", Direction::lower, 1e-12)};
+  p.rules = {rule("timing", Direction::lower)};
+  for (const MetricInfo& m : metric_table()) {
+    Rule r = rule(std::string(m.name), m.direction, m.abs_tol);
+    r.rel_tol = m.rel_tol;
+    p.rules.push_back(r);
+  }
   return p;
 }
 
@@ -66,12 +59,10 @@ Policy Policy::parse(const nlohmann::json& j, const std::string& source) {
     for (const auto& [k, v] : r.items()) {
       if (k == "metric") continue;
       if (k == "direction") {
-        const std::string d = v.is_string() ? v.get<std::string>() : "";
-        if (d == "lower") out.direction = Direction::lower;
-        else if (d == "higher") out.direction = Direction::higher;
-        else if (d == "abs_lower") out.direction = Direction::abs_lower;
-        else if (d == "ignore") out.direction = Direction::ignore;
-        else fail(at + ".direction: expected lower, higher, abs_lower or ignore, got " + v.dump());
+        if (!v.is_string() || !parse_direction(v.get<std::string>(), out.direction)) {
+          fail(at + ".direction: expected lower, higher, abs_lower, two_sided, informational or ignore, got " +
+               v.dump());
+        }
       } else if (k == "rel_tol" || k == "abs_tol" || k == "alpha" || k == "min_effect") {
         if (!v.is_number() || v.get<double>() < 0) fail(at + "." + k + ": expected a non-negative number, got " + v.dump());
         const double x = v.get<double>();
@@ -97,7 +88,8 @@ const Rule* Policy::rule_for(const std::string& metric) const {
 }
 
 bool Comparison::regressed() const {
-  return std::any_of(changes.begin(), changes.end(), [](const Change& c) { return c.verdict == "regressed"; });
+  return !missing.empty() || !problems.empty() ||
+         std::any_of(changes.begin(), changes.end(), [](const Change& c) { return c.verdict == "regressed"; });
 }
 
 double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b) {
@@ -132,8 +124,15 @@ std::string timing_host(const Report& r, const Run& run) {
 
 Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize) {
   Comparison c;
+  if (base.runs.empty()) c.problems.push_back("the base report has no runs: nothing to gate on");
   std::map<std::string, const Run*> by_key;
-  for (const Run& r : next.runs) by_key[key_of(r)] = &r;
+  for (const Run& r : next.runs) {
+    if (!by_key.emplace(key_of(r), &r).second) c.problems.push_back("new report: two runs are the same case: " + r.id);
+  }
+  std::map<std::string, bool> base_keys;
+  for (const Run& r : base.runs) {
+    if (!base_keys.emplace(key_of(r), true).second) c.problems.push_back("base report: two runs are the same case: " + r.id);
+  }
   std::map<std::string, bool> seen;
   auto calibration = [](const Report& r) {
     return r.context.is_object() ? r.context.value("calibration_kernel_ns", 0.0) : 0.0;
@@ -161,9 +160,18 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
       for (const auto& [k, v] : n.metrics) metrics[k] = true;
       for (const auto& [name, unused] : metrics) {
         const Rule* rule = policy.rule_for(name);
-        if (!rule || rule->direction == Direction::ignore) continue;
+        if (!rule) {
+          c.problems.push_back(b.id + ": metric " + name +
+                               " has no rule: add it to reports/metric_table.cpp or give a policy rule");
+          continue;
+        }
+        if (rule->direction == Direction::ignore) continue;
         const auto bi = b.metrics.find(name), ni = n.metrics.find(name);
-        if (bi == b.metrics.end() || ni == n.metrics.end()) continue;  // applies to one only: not comparable
+        if (ni == n.metrics.end() && bi != b.metrics.end() && n.status == b.status) {
+          c.problems.push_back(b.id + ": metric " + name + " is in the base, missing from the new report");
+          continue;
+        }
+        if (bi == b.metrics.end() || ni == n.metrics.end()) continue;  // new, or a status change already judged
         const double x = bi->second, y = ni->second;
         Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
         if (std::isnan(x) || std::isnan(y)) {  // a value appeared or vanished (a step that stopped settling)
@@ -173,9 +181,15 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
           continue;
         }
         if (std::abs(y - x) <= std::max(rule->abs_tol, rule->rel_tol * std::abs(x))) continue;
-        const bool worse = rule->direction == Direction::lower    ? y > x
-                           : rule->direction == Direction::higher ? y < x
-                                                                  : std::abs(y) > std::abs(x);
+        if (rule->direction == Direction::informational) {
+          ch.verdict = "changed";
+          c.changes.push_back(ch);
+          continue;
+        }
+        const bool worse = rule->direction == Direction::lower       ? y > x
+                           : rule->direction == Direction::higher    ? y < x
+                           : rule->direction == Direction::abs_lower ? std::abs(y) > std::abs(x)
+                                                                     : true;  // two_sided: any change
         ch.verdict = worse ? "regressed" : "improved";
         c.changes.push_back(ch);
       }
@@ -229,6 +243,7 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
        << (md ? "**" : "") << "\n";
     for (const auto& what : c.timed_on_other_hosts) os << (md ? "- " : "  ") << what << "\n";
   }
+  for (const auto& p : c.problems) os << (md ? "- " : "") << "cannot judge: " << p << "\n";
   os << (c.regressed() ? "REGRESSED\n" : "ok: nothing regressed\n");
 }
 
@@ -240,7 +255,7 @@ nlohmann::json to_json(const Comparison& c) {
                        {"verdict", ch.verdict}});
   }
   return {{"changes", changes}, {"missing", c.missing}, {"added", c.added},
-          {"timed_on_other_hosts", c.timed_on_other_hosts}, {"regressed", c.regressed()}};
+          {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems}, {"regressed", c.regressed()}};
 }
 
 }  // namespace ctrlbench::report

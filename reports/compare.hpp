@@ -12,11 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/metric_table.hpp"
 #include "reports/report.hpp"
 
 namespace ctrlbench::report {
-
-enum class Direction { lower, higher, abs_lower, ignore };
 
 struct Rule {
   std::string metric;  ///< glob (fnmatch); "timing" is the per-step time
@@ -29,7 +28,8 @@ struct Rule {
 
 struct Policy {
   std::vector<Rule> rules;  ///< first match wins
-  /// The built-in policy (README "Comparing reports").
+  /// The built-in policy: the timing rule, then one rule per metric of the metric table
+  /// (reports/metric_table.cpp). A metric no rule matches is a failure, not a pass.
   static Policy builtin();
   /// {"rules": [{"metric", "direction", "rel_tol", "abs_tol", "alpha", "min_effect"}],
   ///  "replace_defaults": false}: the file's rules, then the built-in ones unless replaced.
@@ -43,7 +43,7 @@ struct Change {
   double base = 0, next = 0, ratio = 0;
   double normalized_ratio = 0;  ///< timing: ratio / (calibration ratio), 0 when unknown
   double p_value = 1;           ///< timing
-  std::string verdict;          ///< regressed | improved
+  std::string verdict;          ///< regressed | improved | changed (informational metrics)
 };
 
 struct Comparison {
@@ -53,6 +53,10 @@ struct Comparison {
   /// Runs whose timing was not judged: timed on two hosts ("id: HOST -> HOST"), without
   /// `normalize`. Raw per-step times of two machines say nothing about a change.
   std::vector<std::string> timed_on_other_hosts;
+  /// What the gate cannot judge, each naming the run and the metric: a base with no runs,
+  /// duplicate runs, a metric of the base missing from the new report, a metric no rule
+  /// covers. Each fails the gate, as does a missing run.
+  std::vector<std::string> problems;
   bool regressed() const;
 };
 

@@ -99,9 +99,9 @@ void write_figure(const fs::path& dir, const std::string& name, const std::strin
   fs::remove(script.string() + ".log");
 }
 
-std::string cell(const Run& run, const char* key, double scale, const char* fmt) {
-  return format_metric(run, key, scale, fmt, "–");
-}
+std::string cell(const Run& run, const char* key) { return format_metric(run, key, "–"); }
+
+std::string th(const char* key) { return "<th>" + html_escape(metric(key).header) + "</th>"; }
 
 }  // namespace
 
@@ -134,9 +134,9 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
     for (const Run& run : r.runs) {
       if (reference_label(run) == ref) runs.push_back(&run);
     }
-    body << "<section><h2>" << html_escape(ref) << "</h2>\n<table><tr><th>run</th><th>status</th><th>settle ms</th>"
-         << "<th>overshoot %</th><th>RMSE nm</th><th>max |e| nm</th><th>u<sub>max</sub> V</th><th>p50 ns</th>"
-         << "<th>p99.9 ns</th><th>budget</th></tr>\n";
+    body << "<section><h2>" << html_escape(ref) << "</h2>\n<table><tr><th>run</th><th>status</th>" << th("settling_time_s")
+         << th("overshoot_pct") << th("rmse_m") << th("max_abs_error_m") << th("u_max_abs_v")
+         << "<th>p50 ns</th><th>p99.9 ns</th><th>budget</th></tr>\n";
     std::vector<Curve> curves;
     double dwell = 0.0;
     for (const Run* run : runs) {
@@ -150,10 +150,10 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       const std::string verdict = run->timing ? (run->timing->meets_budget ? "meets" : "misses") : "–";
       body << "<tr class=\"" << html_escape(run->status) << "\"><td><span class=\"swatch\" style=\"background:"
            << colour_of(controller) << "\"></span>" << html_escape(row_label(*run)) << "</td><td>" << html_escape(run->status)
-           << "</td><td>" << (stairs ? cell(*run, "stair_settling_time_mean_s", 1e3, "%.4g") : cell(*run, "settling_time_s", 1e3, "%.4g"))
-           << "</td><td>" << (stairs ? cell(*run, "stair_overshoot_max_pct", 1, "%.3g") : cell(*run, "overshoot_pct", 1, "%.3g"))
-           << "</td><td>" << cell(*run, "rmse_m", 1e9, "%.4g") << "</td><td>" << cell(*run, "max_abs_error_m", 1e9, "%.4g")
-           << "</td><td>" << cell(*run, "u_max_abs_v", 1, "%.3g") << "</td><td>" << p50 << "</td><td>" << p999
+           << "</td><td>" << cell(*run, stairs ? "stair_settling_time_mean_s" : "settling_time_s")
+           << "</td><td>" << cell(*run, stairs ? "stair_overshoot_max_pct" : "overshoot_pct")
+           << "</td><td>" << cell(*run, "rmse_m") << "</td><td>" << cell(*run, "max_abs_error_m")
+           << "</td><td>" << cell(*run, "u_max_abs_v") << "</td><td>" << p50 << "</td><td>" << p999
            << "</td><td class=\"" << verdict << "\">" << verdict << "</td></tr>\n";
       const fs::path csv = in.traces_dir / (file_stem(run->id) + ".csv");
       if (!fs::exists(csv)) continue;

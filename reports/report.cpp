@@ -1,10 +1,12 @@
 #include "reports/report.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <system_error>
 
@@ -107,16 +109,30 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
   if (!j.is_object() || j.value("schema", std::string()) != kSchema) {
     throw std::runtime_error(source + ": not a ctrlbench report (expected \"schema\": \"" + kSchema + "\")");
   }
-  const int version = j.value("schema_version", -1);
-  if (version != kSchemaVersion) {
-    throw std::runtime_error(source + ": schema_version " + std::to_string(version) +
-                             ", this ctrlbench reads version " + std::to_string(kSchemaVersion));
+  const auto version = j.find("schema_version");
+  const bool known = version != j.end() && version->is_number_integer() &&
+                     std::find(kKnownSchemaVersions.begin(), kKnownSchemaVersions.end(), version->get<long long>()) !=
+                         kKnownSchemaVersions.end();
+  if (!known) {
+    std::string versions;
+    for (int v : kKnownSchemaVersions) versions += (versions.empty() ? "" : ", ") + std::to_string(v);
+    throw std::runtime_error(source + ": schema_version " + (version == j.end() ? "missing" : version->dump()) +
+                             "; this ctrlbench reads the integer versions " + versions);
+  }
+  if (!j.contains("runs") || !j.at("runs").is_array()) {
+    throw std::runtime_error(source + ": runs: expected a list of runs");
   }
   try {
     Report r;
     r.context = j.at("context");
     r.suite = j.at("suite");
-    for (const auto& rj : j.at("runs")) r.runs.push_back(run_from_json(rj));
+    std::set<std::string> ids;
+    for (const auto& rj : j.at("runs")) {
+      r.runs.push_back(run_from_json(rj));
+      if (!ids.insert(r.runs.back().id).second) {
+        throw std::runtime_error(source + ": runs: two runs have the id " + r.runs.back().id);
+      }
+    }
     r.shard = j.value("shard", nlohmann::json());
     return r;
   } catch (const nlohmann::json::exception& e) {
@@ -147,11 +163,12 @@ std::string row_label(const Run& run) {
   return p[0] + "/" + p[1] + (p.size() > 3 ? "/" + p[3] : "");
 }
 
-std::string format_metric(const Run& run, const char* key, double scale, const char* fmt, const char* missing) {
-  const auto it = run.metrics.find(key);
+std::string format_metric(const Run& run, std::string_view key, const char* missing) {
+  const MetricInfo& info = metric(key);
+  const auto it = run.metrics.find(std::string(key));
   if (it == run.metrics.end() || !std::isfinite(it->second)) return missing;
   char buf[48];
-  std::snprintf(buf, sizeof buf, fmt, it->second * scale);
+  std::snprintf(buf, sizeof buf, info.format, it->second * info.scale);
   return buf;
 }
 

@@ -3,19 +3,25 @@
 /// The report model and its JSON form (schema "ctrlbench-report", version 1). Reports know
 /// this model, not the simulation that filled it.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "reports/metric_table.hpp"
+
 namespace ctrlbench::report {
 
 inline constexpr const char* kSchema = "ctrlbench-report";
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 1;  ///< the version this ctrlbench writes
+/// Every version this ctrlbench reads: a newer version goes here with what reads it.
+inline constexpr std::array<int, 1> kKnownSchemaVersions{1};
 
 /// Per-step compute time of one run's controller, ns (design.md §8).
 struct Timing {
@@ -63,8 +69,9 @@ nlohmann::json to_json(const Timing& t);
 Timing timing_from_json(const nlohmann::json& j);
 /// One run of a report's "runs"; throws nlohmann::json::exception for a missing key.
 Run run_from_json(const nlohmann::json& j);
-/// Throws std::runtime_error naming `source` for another schema, another schema_version or a
-/// missing key.
+/// Throws std::runtime_error naming `source` for another schema, a schema_version that is not
+/// an integer of kKnownSchemaVersions, a missing key, `runs` that is not a list, or two runs
+/// with the same id.
 Report from_json(const nlohmann::json& j, const std::string& source);
 
 /// An id is controller/plant/reference[/seed] (labels carry no '/'): its parts.
@@ -73,9 +80,9 @@ std::vector<std::string> id_parts(const std::string& id);
 std::string reference_label(const Run& run);
 /// The id without the reference: what tells the rows of one reference apart.
 std::string row_label(const Run& run);
-/// A metric of `run` times `scale` in printf format `fmt`, or `missing` where it does not
-/// apply or has no value: the cells of the summary and of the HTML tables.
-std::string format_metric(const Run& run, const char* key, double scale, const char* fmt, const char* missing = "-");
+/// A metric of `run` scaled and formatted as the metric table says, or `missing` where it
+/// does not apply or has no value: the cells of the summary and of the HTML tables.
+std::string format_metric(const Run& run, std::string_view key, const char* missing = "-");
 
 /// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name.
 std::string file_stem(const std::string& id);

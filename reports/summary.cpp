@@ -8,16 +8,14 @@
 namespace ctrlbench::report {
 namespace {
 
-std::string cell(const Run& run, const char* key, double scale, const char* fmt) {
-  return format_metric(run, key, scale, fmt);
-}
-
 std::string timing_cell(const Run& run, double Timing::*field) {
   if (!run.timing) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", (*run.timing).*field);
   return buf;
 }
+
+const char* header(std::string_view key) { return metric(key).header; }
 
 }  // namespace
 
@@ -33,19 +31,18 @@ void write_summary(std::ostream& os, const Report& r) {
   for (const std::string& ref : refs) {
     os << "\n" << ref << "\n";
     std::snprintf(line, sizeof line, "  %-28s %-8s %10s %10s %12s %12s %10s %8s %8s %7s\n", "run", "status",
-                  "settle ms", "overshoot%", "RMSE nm", "max|e| nm", "u_max V", "p50 ns", "p99 ns", "budget");
+                  header("settling_time_s"), header("overshoot_pct"), header("rmse_m"), header("max_abs_error_m"),
+                  header("u_max_abs_v"), "p50 ns", "p99 ns", "budget");
     os << line;
     for (const Run& run : r.runs) {
       if (reference_label(run) != ref) continue;
       const bool stairs = run.metrics.count("stair_settling_time_mean_s") > 0;
-      const std::string settle = stairs ? cell(run, "stair_settling_time_mean_s", 1e3, "%.4g")
-                                        : cell(run, "settling_time_s", 1e3, "%.4g");
-      const std::string overshoot = stairs ? cell(run, "stair_overshoot_max_pct", 1.0, "%.3g")
-                                           : cell(run, "overshoot_pct", 1.0, "%.3g");
+      const std::string settle = format_metric(run, stairs ? "stair_settling_time_mean_s" : "settling_time_s");
+      const std::string overshoot = format_metric(run, stairs ? "stair_overshoot_max_pct" : "overshoot_pct");
       const std::string budget = run.timing ? (run.timing->meets_budget ? "meets" : "misses") : "-";
       std::snprintf(line, sizeof line, "  %-28s %-8s %10s %10s %12s %12s %10s %8s %8s %7s\n", row_label(run).c_str(),
-                    run.status.c_str(), settle.c_str(), overshoot.c_str(), cell(run, "rmse_m", 1e9, "%.4g").c_str(),
-                    cell(run, "max_abs_error_m", 1e9, "%.4g").c_str(), cell(run, "u_max_abs_v", 1.0, "%.3g").c_str(),
+                    run.status.c_str(), settle.c_str(), overshoot.c_str(), format_metric(run, "rmse_m").c_str(),
+                    format_metric(run, "max_abs_error_m").c_str(), format_metric(run, "u_max_abs_v").c_str(),
                     timing_cell(run, &Timing::p50_ns).c_str(), timing_cell(run, &Timing::p99_ns).c_str(),
                     budget.c_str());
       os << line;

@@ -117,6 +117,21 @@ TEST_F(Cli, CompareExitCodes) {
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.output, AllOf(HasSubstr("| pid/li2014/step_1um | rmse_m |"), HasSubstr("regressed")));
 
+  // What the gate cannot see fails it, by name: a run gone (exit 1), runs not a list (exit 2).
+  nlohmann::json fewer = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
+  fewer["runs"][0]["metrics"].erase("overshoot_pct");
+  const Result gone = run("compare " + base + " " + write("fewer.json", fewer.dump()));
+  EXPECT_EQ(gone.code, 1);
+  EXPECT_THAT(gone.output, HasSubstr("pid/li2014/step_1um: metric overshoot_pct is in the base, missing"));
+  fewer["runs"] = nlohmann::json::array();
+  const Result none = run("compare " + base + " " + write("none.json", fewer.dump()));
+  EXPECT_EQ(none.code, 1);
+  EXPECT_THAT(none.output, HasSubstr("missing in the new report: pid/li2014/step_1um"));
+  fewer["runs"] = nlohmann::json::object();
+  const Result object = run("compare " + base + " " + write("object.json", fewer.dump()));
+  EXPECT_EQ(object.code, 2);
+  EXPECT_THAT(object.output, HasSubstr("object.json: runs: expected a list"));
+
   j["schema_version"] = 7;
   const std::string future = write("future.json", j.dump());
   const Result v = run("compare " + base + " " + future);

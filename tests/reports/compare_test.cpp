@@ -173,7 +173,7 @@ TEST(Compare, PolicyFilesAreValidated) {
     Policy::parse(nlohmann::json::parse(R"({"rules": [{"metric": "rmse_m", "direction": "down"}]})"), "p.json");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), HasSubstr("p.json: rules[0].direction: expected lower, higher, abs_lower or ignore"));
+    EXPECT_THAT(e.what(), HasSubstr("p.json: rules[0].direction: expected lower, higher, abs_lower, two_sided, informational or ignore"));
   }
   const Policy p = Policy::parse(nlohmann::json::parse(R"({"rules": [{"metric": "rmse_m", "rel_tol": 0.6}]})"), "p.json");
   EXPECT_TRUE(judge(report({run("pid", 1e-8)}), report({run("pid", 1.5e-8)})).regressed());

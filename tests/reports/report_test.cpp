@@ -71,7 +71,7 @@ TEST(Report, SchemaVersionIsCheckedOnRead) {
     from_json(j, "new.json");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("new.json: schema_version 2, this ctrlbench reads version 1"));
+    EXPECT_THAT(e.what(), HasSubstr("new.json: schema_version 2; this ctrlbench reads the integer versions 1"));
   }
   EXPECT_THROW(from_json(nlohmann::json{{"schema", "other"}}, "x.json"), std::runtime_error);
   j = to_json(sample());
