@@ -6,12 +6,24 @@
 #include <set>
 #include <sstream>
 
+#include "core/text_checks.hpp"
+
 namespace ctrlbench {
 namespace {
 
 // Errors carry the source and the key path: "suites/x.json: sim.dt_s: ...".
 [[noreturn]] void fail(const std::string& source, const std::string& path, const std::string& what) {
   throw ConfigError(source + ": " + (path.empty() ? "" : path + ": ") + what);
+}
+
+// A name or label, checked where it is read (core/text_checks.hpp), the error with the source.
+std::string name_at(const std::string& text, const std::string& source, const std::string& path) {
+  try {
+    check_name(text, path);
+  } catch (const ConfigError& e) {
+    throw ConfigError(source + ": " + e.what());
+  }
+  return text;
 }
 
 std::string kind_of(const nlohmann::json& v) { return std::string(v.type_name()) + " " + v.dump(); }
@@ -62,12 +74,13 @@ std::vector<ComponentSpec> components(const nlohmann::json& j, const char* key, 
     const std::string path = std::string(key) + "[" + std::to_string(i) + "]";
     const auto& e = list[i];
     if (e.is_string()) {  // shorthand: just the name
-      out.push_back({e.get<std::string>(), nlohmann::json::object(), "", nlohmann::json::object()});
+      out.push_back({name_at(e.get<std::string>(), source, path), nlohmann::json::object(), "", nlohmann::json::object()});
     } else {
       check_keys(e, {"name", "params", "label", "shortened"}, source, path);
       ComponentSpec c;
-      c.name = string_at(e, "name", source, path, true);
+      c.name = name_at(string_at(e, "name", source, path, true), source, path + ".name");
       c.label = string_at(e, "label", source, path, false);
+      if (!c.label.empty()) name_at(c.label, source, path + ".label");
       if (c.label.find('/') != std::string::npos) {
         fail(source, path + ".label", "\"" + c.label + "\" contains '/', which separates the parts of a case id");
       }
@@ -125,7 +138,14 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
   Suite s;
   s.source = source;
   s.as_given = j;
-  s.name = string_at(j, "name", source, "", true);
+  s.name = name_at(string_at(j, "name", source, "", true), source, "name");
+  if (j.contains("description")) {
+    try {
+      check_text(string_at(j, "description", source, "", false), "description", kMaxFreeTextBytes, true);
+    } catch (const ConfigError& e) {
+      throw ConfigError(source + ": " + e.what());
+    }
+  }
   s.controllers = components(j, "controllers", reg.controllers, source);
   s.plants = components(j, "plants", reg.plants, source);
   s.references = components(j, "references", reg.references, source);

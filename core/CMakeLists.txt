@@ -1,1 +1,1 @@
-target_sources(ctrlbench_framework PRIVATE params.cpp)
+target_sources(ctrlbench_framework PRIVATE params.cpp scratch.cpp text_checks.cpp)

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/params.hpp"
+#include "core/text_checks.hpp"
 
 namespace ctrlbench {
 
@@ -31,6 +32,8 @@ class Registry {
 
   /// Adds an entry; a name that is already registered is an error naming both origins.
   void add(Entry entry) {
+    check_name(entry.name, kind_ + " name from " + entry.origin);
+    check_text(entry.description, kind_ + " '" + entry.name + "' description", kMaxFreeTextBytes);
     if (const Entry* old = find(entry.name)) {
       throw ConfigError(kind_ + " '" + entry.name + "' from " + entry.origin +
                         " is already registered (from " + old->origin + ")");

@@ -1,5 +1,7 @@
 #include "reports/html_report.hpp"
 
+#include "reports/figure.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,12 +33,10 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
-// gnuplot strings are single-quoted; a quote inside is doubled.
-std::string gp_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
+// The columns of a trace CSV (t_s, r_m, y_m, e_m, u_v, ...) a page plots, every `stride`-th row.
+struct TraceColumns {
+  std::vector<double> t, r, y, e, u;
+};
 
 long long count_rows(const fs::path& csv) {
   std::ifstream is(csv);
@@ -46,57 +46,53 @@ long long count_rows(const fs::path& csv) {
   return std::max(0LL, n);
 }
 
-void run_gnuplot(const fs::path& script) {
-  const std::string cmd = "gnuplot " + gp_quote(script.string()) + " 2>" + gp_quote(script.string() + ".log");
-  if (std::system(cmd.c_str()) != 0) {
-    std::ifstream log(script.string() + ".log");
-    std::stringstream text;
-    text << log.rdbuf();
-    throw std::runtime_error("gnuplot failed on " + script.string() + ": " + text.str() +
-                             " (is gnuplot installed? Debian: apt-get install gnuplot-nox)");
+TraceColumns read_trace(const fs::path& csv, int stride) {
+  std::ifstream is(csv);
+  std::string line;
+  std::getline(is, line);  // the header
+  TraceColumns c;
+  for (long long row = 0; std::getline(is, line); ++row) {
+    if (row % stride != 0) continue;
+    double v[5];
+    const char* at = line.c_str();
+    for (double& x : v) {
+      char* end = nullptr;
+      x = std::strtod(at, &end);
+      if (end == at) throw std::runtime_error(csv.string() + ": row " + std::to_string(row + 1) + " is not numbers");
+      at = *end == ',' ? end + 1 : end;
+    }
+    for (auto [col, x] : {std::pair{&c.t, v[0]}, {&c.r, v[1]}, {&c.y, v[2]}, {&c.e, v[3]}, {&c.u, v[4]}}) col->push_back(x);
   }
+  return c;
 }
 
 struct Curve {
   std::string title, colour;
-  fs::path csv;
-  int stride;
+  TraceColumns data;
 };
 
-std::string header(const fs::path& svg, const std::string& xlabel, const std::string& ylabel) {
-  std::ostringstream gp;
-  gp << "set terminal svg size 960,380 dynamic enhanced font 'Helvetica,12' background rgb 'white'\n"
-     << "set output " << gp_quote(svg.string()) << "\n"
-     << "set datafile separator ','\nset grid\nset key outside right top\n"
-     << "set xlabel " << gp_quote(xlabel) << "\nset ylabel " << gp_quote(ylabel) << "\n";
-  return gp.str();
+std::vector<double> scaled(const std::vector<double>& v, double k) {
+  std::vector<double> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] * k;
+  return out;
 }
 
-// One line per curve of column expression `y` against time in ms, after the reference drawn
-// with the expression `reference` when it is not empty.
-std::string plot_lines(const std::vector<Curve>& curves, const std::string& y, const std::string& reference = "") {
-  std::ostringstream gp;
-  gp << "plot ";
-  bool first = true;
-  if (!reference.empty() && !curves.empty()) {
-    gp << gp_quote(curves[0].csv.string()) << " every " << curves[0].stride << "::1 using ($1*1e3):(" << reference
-       << ") with lines lw 2 dt 2 lc rgb '#444444' title 'reference' noenhanced";
-    first = false;
+// One figure against time in ms: per curve `column` scaled by `scale`, after the reference
+// (its column r scaled alike) when `with_reference`.
+Figure time_figure(const std::vector<Curve>& curves, std::string title, std::string ylabel,
+                   std::vector<double> TraceColumns::*column, double scale, bool with_reference) {
+  Figure f;
+  f.title = std::move(title);
+  f.xlabel = "time (ms)";
+  f.ylabel = std::move(ylabel);
+  if (with_reference && !curves.empty()) {
+    f.series.push_back({"reference", "#444444", Series::Style::dashed, 2.0, scaled(curves[0].data.t, 1e3),
+                        scaled(curves[0].data.r, scale)});
   }
   for (const Curve& c : curves) {
-    gp << (first ? "" : ", \\\n     ") << gp_quote(c.csv.string()) << " every " << c.stride << "::1 using ($1*1e3):("
-       << y << ") with lines lw 1.5 lc rgb '" << c.colour << "' title " << gp_quote(c.title) << " noenhanced";
-    first = false;
+    f.series.push_back({c.title, c.colour, Series::Style::line, 1.5, scaled(c.data.t, 1e3), scaled(c.data.*column, scale)});
   }
-  return gp.str() + "\n";
-}
-
-void write_figure(const fs::path& dir, const std::string& name, const std::string& body) {
-  const fs::path script = dir / (name + ".gp");
-  std::ofstream(script) << body;
-  run_gnuplot(script);
-  fs::remove(script);
-  fs::remove(script.string() + ".log");
+  return f;
 }
 
 std::string cell(const Run& run, const char* key) { return format_metric(run, key, "–"); }
@@ -159,7 +155,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       if (!fs::exists(csv)) continue;
       std::string title = row_label(*run);
       if (run->status != "ok") title += " (" + run->status + ")";
-      curves.push_back({title, colour_of(controller), csv, plot_stride(count_rows(csv))});
+      curves.push_back({title, colour_of(controller), read_trace(csv, plot_stride(count_rows(csv)))});
       if (stairs && run->params.contains("reference")) dwell = run->params["reference"].value("dwell_s", 0.0);
     }
     body << "</table>\n";
@@ -168,26 +164,25 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       continue;
     }
     const std::string stem = file_stem(ref);
-    write_figure(fig, stem + "_y", header(fig / (stem + "_y.svg"), "time (ms)", "position (µm)") +
-                                       "set title " + gp_quote("output over the reference") + " noenhanced\n" +
-                                       plot_lines(curves, "$3*1e6", "$2*1e6"));
-    write_figure(fig, stem + "_e", header(fig / (stem + "_e.svg"), "time (ms)", "tracking error y − r (nm)") +
-                                       "set title " + gp_quote("tracking error") + " noenhanced\n" + plot_lines(curves, "$4*1e9"));
-    write_figure(fig, stem + "_elog", header(fig / (stem + "_elog.svg"), "time (ms)", "|y − r| (nm)") +
-                                          "set logscale y\nset format y '10^{%L}'\nset title " + gp_quote("tracking error, magnitude") +
-                                          "\n" + plot_lines(curves, "abs($4)>0 ? abs($4)*1e9 : 1/0"));
-    write_figure(fig, stem + "_u", header(fig / (stem + "_u.svg"), "time (ms)", "control u (V)") + "set title " +
-                                       gp_quote("control signal") + " noenhanced\n" + plot_lines(curves, "$5"));
+    draw_svg(time_figure(curves, "output over the reference", "position (µm)", &TraceColumns::y, 1e6, true),
+             fig / (stem + "_y.svg"));
+    draw_svg(time_figure(curves, "tracking error", "tracking error y − r (nm)", &TraceColumns::e, 1e9, false),
+             fig / (stem + "_e.svg"));
+    Figure magnitude = time_figure(curves, "tracking error, magnitude", "|y − r| (nm)", &TraceColumns::e, 1e9, false);
+    magnitude.log_y = true;
+    for (Series& s : magnitude.series) {
+      for (double& v : s.y) v = v != 0 ? std::abs(v) : std::nan("");  // log scale: zero is a gap
+    }
+    draw_svg(magnitude, fig / (stem + "_elog.svg"));
+    draw_svg(time_figure(curves, "control signal", "control u (V)", &TraceColumns::u, 1.0, false), fig / (stem + "_u.svg"));
     body << "<figure><img src=\"fig/" << stem << "_y.svg\" alt=\"output of every controller over " << html_escape(ref)
          << "\"></figure>\n<figure><img src=\"fig/" << stem << "_e.svg\" alt=\"tracking error\"></figure>\n"
          << "<figure><img src=\"fig/" << stem << "_elog.svg\" alt=\"tracking error magnitude\"></figure>\n"
          << "<figure><img src=\"fig/" << stem << "_u.svg\" alt=\"control signal\"></figure>\n";
     if (dwell > 0) {  // a zoom on the first stairs, as in Figure 5
-      char range[64];
-      std::snprintf(range, sizeof range, "set xrange [0:%g]\n", 3 * dwell * 1e3);
-      write_figure(fig, stem + "_zoom", header(fig / (stem + "_zoom.svg"), "time (ms)", "position (nm)") + range +
-                                            "set title " + gp_quote("the first three stairs") + " noenhanced\n" +
-                                            plot_lines(curves, "$3*1e9", "$2*1e9"));
+      Figure zoom = time_figure(curves, "the first three stairs", "position (nm)", &TraceColumns::y, 1e9, true);
+      zoom.x_range = {0.0, 3 * dwell * 1e3};
+      draw_svg(zoom, fig / (stem + "_zoom.svg"));
       body << "<figure><img src=\"fig/" << stem << "_zoom.svg\" alt=\"zoom on the first stairs\"></figure>\n";
     }
     body << "</section>\n";
@@ -196,15 +191,19 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
   // Figure 1: the open-loop hysteresis loop of each plant.
   for (const auto& [plant, csv] : in.hysteresis) {
     const std::string stem = "hysteresis_" + file_stem(plant);
-    write_figure(fig, stem, header(fig / (stem + ".svg"), "input voltage u (V)", "output y (µm)") + "set title " +
-                                gp_quote("open-loop hysteresis of " + plant + ", 1 Hz (Figure 1)") + " noenhanced\nset key off\n" +
-                                "plot " + gp_quote(csv.string()) + " every ::1 using 5:($3*1e6) with lines lw 2 lc rgb '#0072B2'\n");
+    const TraceColumns loop = read_trace(csv, 1);
+    Figure f;
+    f.title = "open-loop hysteresis of " + plant + ", 1 Hz (Figure 1)";
+    f.xlabel = "input voltage u (V)";
+    f.ylabel = "output y (µm)";
+    f.key = false;
+    f.series.push_back({plant, "#0072B2", Series::Style::line, 2.0, loop.u, scaled(loop.y, 1e6)});
+    draw_svg(f, fig / (stem + ".svg"));
     body << "<section><h2>Hysteresis loop of " << html_escape(plant) << "</h2><figure><img src=\"fig/" << stem
          << ".svg\" alt=\"hysteresis loop\"></figure></section>\n";
   }
 
   // Per-step timing: the CDF through the report's quantiles, per controller, with the budget.
-  std::ostringstream cdf;
   double budget = 0.0;
   std::vector<std::pair<std::string, const Run*>> timed;  // one run per controller: its first
   for (const Run& run : r.runs) {
@@ -216,26 +215,27 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
     budget = run.timing->budget_ns;
   }
   if (!timed.empty()) {
-    std::string plot = "plot ";
-    int block = 0;
+    Figure f;
+    f.title = "per-step compute time (first run of each controller)";
+    f.xlabel = "time of one step() (ns)";
+    f.ylabel = "fraction of steps";
+    f.log_x = true;
+    f.y_range = {0.0, 1.02};
     for (const auto& [controller, run] : timed) {
       const Timing& t = *run->timing;
-      cdf << "$t" << block << " << EOD\n";
+      Series s{controller, colour_of(controller), Series::Style::points, 2.0, {}, {}};
       const std::pair<double, double> points[] = {{t.min_ns, 0.0},   {t.p50_ns, 0.5},   {t.p90_ns, 0.9},
                                                   {t.p99_ns, 0.99},  {t.p999_ns, 0.999}, {t.max_ns, 1.0}};
-      for (const auto& [ns, q] : points) cdf << std::max(ns, 1.0) << "," << q << "\n";
-      cdf << "EOD\n";
-      plot += (block ? ", \\\n     " : "") + std::string("$t") + std::to_string(block) +
-              " using 1:2 with linespoints lw 2 pt 7 lc rgb '" + colour_of(controller) + "' title " + gp_quote(controller) + " noenhanced";
-      ++block;
+      for (const auto& [ns, q] : points) {
+        s.x.push_back(std::max(ns, 1.0));
+        s.y.push_back(q);
+      }
+      f.series.push_back(std::move(s));
     }
-    char arrow[640];
-    std::snprintf(arrow, sizeof arrow, "set arrow from %g, graph 0 to %g, graph 1 nohead lw 2 lc rgb '#CC0000'\n"
-                  "set label 'budget %.0f ns' at %g, graph 0.95 right offset -0.5,0 tc rgb '#CC0000'\n",
-                  budget, budget, budget, budget);
-    write_figure(fig, "timing_cdf", header(fig / "timing_cdf.svg", "time of one step() (ns)", "fraction of steps") +
-                                        "set logscale x\nset yrange [0:1.02]\nset title " + gp_quote("per-step compute time (first run of each controller)") + "\n" +
-                                        arrow + cdf.str() + plot + "\n");
+    char label[64];
+    std::snprintf(label, sizeof label, "budget %.0f ns", budget);
+    if (std::isfinite(budget) && budget > 0) f.markers.push_back({budget, label, "#CC0000"});
+    draw_svg(f, fig / "timing_cdf.svg");
     body << "<section><h2>Per-step compute time</h2><p>Cumulative distribution through min, p50, p90, p99, p99.9 and max "
          << "of each controller's first run; the red line is the suite's budget.</p><figure><img src=\"fig/timing_cdf.svg\" "
          << "alt=\"per-step timing\"></figure></section>\n";

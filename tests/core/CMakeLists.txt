@@ -1,1 +1,1 @@
-ctrlbench_test(core_tests params_test.cpp)
+ctrlbench_test(core_tests params_test.cpp text_checks_test.cpp)

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// Figures drawn by gnuplot, the only way the project draws one. A figure is data and text:
+/// the caller fills numbers and titles, and `draw_svg` writes the data files, the script and
+/// the SVG. No caller writes gnuplot script text, so no text of a suite, a report or a
+/// plugin can become a gnuplot command:
+///  - every text (titles, labels, legend entries) reaches the script through `gnuplot_string`,
+///    which writes any byte outside a fixed safe set as an octal escape;
+///  - data files and the output have fixed names in a private working directory, created
+///    with mkdtemp beside the target; the target's name never appears in the script;
+///  - gnuplot runs through posix_spawnp with an argument vector, no shell, and the SVG is
+///    renamed onto the target once it is complete.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ctrlbench::report {
+
+struct Series {
+  std::string title;   ///< legend entry: any text
+  std::string colour;  ///< "#RRGGBB"
+  enum class Style { line, dashed, points } style = Style::line;
+  double width = 1.5;
+  std::vector<double> x, y;  ///< NaN in y: a gap in the line
+};
+
+/// A vertical line across the plot at `x`, labelled near the top (a budget, a limit).
+struct Marker {
+  double x = 0;
+  std::string label;
+  std::string colour = "#CC0000";
+};
+
+struct Figure {
+  std::string title, xlabel, ylabel;  ///< any text
+  bool log_x = false, log_y = false;
+  std::optional<std::pair<double, double>> x_range, y_range;
+  bool key = true;
+  std::vector<Series> series;
+  std::vector<Marker> markers;
+};
+
+/// Draws `f` as an SVG at `svg` (written atomically). Throws std::runtime_error when gnuplot
+/// is missing or fails (its messages are quoted), std::invalid_argument for a colour that
+/// is not "#RRGGBB" or series whose x and y differ in length.
+void draw_svg(const Figure& f, const std::filesystem::path& svg);
+
+/// `text` as a gnuplot double-quoted string whose characters are all in a fixed safe set
+/// (letters, digits, space and . _ - + , : ( ) /); every other byte as a three-digit octal
+/// escape, which gnuplot turns back into the byte. Exposed for its tests.
+std::string gnuplot_string(const std::string& text);
+
+}  // namespace ctrlbench::report

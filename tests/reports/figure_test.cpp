@@ -1,0 +1,112 @@
+// Figures: any text becomes a title and nothing else, whatever it contains.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "reports/figure.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+std::string read(const fs::path& p) {
+  std::ifstream is(p);
+  std::stringstream s;
+  s << is.rdbuf();
+  return s.str();
+}
+
+// What the SVG terminal writes for text: XML's escapes of & and <.
+std::string as_svg_text(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '&' ? std::string("&amp;") : c == '<' ? std::string("&lt;") : std::string(1, c);
+  return out;
+}
+
+// Titles an adversary would try: quotes of both kinds (leading, trailing, doubled),
+// backslashes and escapes, gnuplot's command substitution (`...`), macros (@x), sprintf
+// formats, a script's comment and continuation, XML, unicode, and a very long label.
+const std::vector<std::string> kHostile = {
+    "'",  "\"", "''", "'leading", "trailing'", "\"leading", "a\\b", "\\", "\\\\'", "\\n", "\\042",
+    "`touch pwned_backquote`", "@pwned", "$pwned", "%s%n%d", "a # comment", "a \\", "; system('touch pwned_semicolon')",
+    "' ; system(\"touch pwned_quote\") ; '", "<script>alert(1)</script>", "&amp;", "µ ω ξ → 🎛️ Ünïcødé",
+    "{/Symbol a}^2_x", std::string(120, 'L') + "'\"", "plot", "reset",
+};
+
+class FigureTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ctrlbench_figure_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    fs::current_path(dir_);  // a command that ran would leave its file here
+  }
+  void TearDown() override {
+    fs::current_path(fs::temp_directory_path());
+    fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST(GnuplotString, KeepsOnlyAFixedSafeSetAndEscapesTheRestAsOctal) {
+  for (const std::string& s : kHostile) {
+    const std::string q = gnuplot_string(s);
+    ASSERT_GE(q.size(), 2u);
+    EXPECT_EQ(q.front(), '"');
+    EXPECT_EQ(q.back(), '"');
+    const std::string inner = q.substr(1, q.size() - 2);
+    EXPECT_TRUE(std::regex_match(inner, std::regex(R"(([A-Za-z0-9 ._+,:()/-]|\\[0-7]{3})*)"))) << s << " -> " << q;
+  }
+  EXPECT_EQ(gnuplot_string("a'b"), "\"a\\047b\"");
+  EXPECT_EQ(gnuplot_string("µ"), "\"\\302\\265\"");
+}
+
+TEST_F(FigureTest, EveryHostileTitleIsDrawnAsItselfAndRunsNothing) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  Figure f;
+  f.title = kHostile[18];
+  f.xlabel = kHostile[3];
+  f.ylabel = kHostile[6];
+  for (std::size_t i = 0; i < kHostile.size(); ++i) {
+    f.series.push_back({kHostile[i], "#0072B2", Series::Style::line, 1.5, {0.0, 1.0, 2.0}, {0.0, double(i), 1.0}});
+  }
+  f.markers.push_back({1.0, "budget 'x' \"y\"", "#CC0000"});
+  // The target's own name is hostile too: it never appears in the script.
+  const fs::path svg = dir_ / "fig' \"`touch pwned_name`\".svg";
+  draw_svg(f, svg);
+  const std::string text = read(svg);
+  EXPECT_THAT(text, HasSubstr("</svg>"));
+  for (std::size_t i = 0; i < kHostile.size(); ++i) {
+    EXPECT_THAT(text, HasSubstr("<title>" + as_svg_text(kHostile[i]) + "</title>")) << "series " << i;
+  }
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    EXPECT_EQ(e.path(), svg) << "left behind or created: " << e.path();
+  }
+}
+
+TEST_F(FigureTest, RefusesAColourThatIsNotHexAndCleansUp) {
+  Figure f;
+  f.series.push_back({"a", "red' ; system('touch pwned')", Series::Style::line, 1.5, {0.0}, {0.0}});
+  EXPECT_THROW(draw_svg(f, dir_ / "x.svg"), std::invalid_argument);
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(FigureTest, AFailingGnuplotLeavesNoTargetAndNoScratch) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  Figure f;
+  f.log_x = true;  // every x is 0 or negative: gnuplot refuses the log scale
+  f.series.push_back({"a", "#000000", Series::Style::line, 1.5, {-1.0, 0.0}, {0.0, 1.0}});
+  EXPECT_THROW(draw_svg(f, dir_ / "x.svg"), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+}  // namespace
+}  // namespace ctrlbench::report
