@@ -113,6 +113,36 @@ nlohmann::json build_identity() {
           {"build_type", build_info::kBuildType}};
 }
 
+void write_shard_plan(std::ostream& os, const Suite& s, const Registries& reg, const RunOptions& opt,
+                      std::size_t count) {
+  const std::vector<Case> all = expand_cases(s, opt.filter);
+  const std::vector<long long> steps = work_steps(s, all, reg, opt.full);
+  const std::vector<std::size_t> shard_of = partition_by_steps(steps, count);
+  std::vector<long long> totals(count, 0);
+  std::vector<std::size_t> items(count, 0);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    totals[shard_of[i]] += steps[i];
+    ++items[shard_of[i]];
+  }
+  const long long sum = std::accumulate(steps.begin(), steps.end(), 0LL);
+  os << "suite " << s.name << ": " << all.size() << " items, " << sum << " steps, " << count
+     << " shards balanced by steps\n  shard          items          steps\n";
+  char line[96];
+  for (std::size_t k = 0; k < count; ++k) {
+    std::snprintf(line, sizeof line, "  %-12s %7zu %14lld\n", (std::to_string(k) + "/" + std::to_string(count)).c_str(),
+                  items[k], totals[k]);
+    os << line;
+  }
+  const auto [lo, hi] = std::minmax_element(totals.begin(), totals.end());
+  if (*lo == 0) {
+    os << "balance: " << std::count(totals.begin(), totals.end(), 0LL) << " of " << count
+       << " shards are empty (more shards than items)\n";
+  } else {
+    std::snprintf(line, sizeof line, "balance: max/min steps %.4f\n", static_cast<double>(*hi) / static_cast<double>(*lo));
+    os << line;
+  }
+}
+
 report::Report run_shard(const Suite& s, const Registries& reg, const RunOptions& opt, ShardSpec spec,
                          Progress& progress) {
   const std::vector<Case> all = expand_cases(s, opt.filter);

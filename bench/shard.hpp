@@ -7,6 +7,7 @@
 /// staircase of 1000 stairs is worth many steps of 1 µm.
 
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,11 @@ std::string suite_sha256(const Suite& suite, const RunOptions& options);
 /// What must be equal for shards to be merged: ctrlbench's version and the build (git sha,
 /// compiler, flags, build type).
 nlohmann::json build_identity();
+
+/// `ctrlbench run SUITE --list-shards N`: per shard its items and steps, and the balance
+/// (largest over smallest step count), for sizing jobs.
+void write_shard_plan(std::ostream& os, const Suite& suite, const Registries& registries, const RunOptions& options,
+                      std::size_t count);
 
 /// Runs shard `spec` of `suite`: the report of its items, with a "shard" block (index, count,
 /// suite_sha256, build, items: the items' indices among all, total_items, steps).
