@@ -15,9 +15,11 @@
 #include "bench/html_job.hpp"
 #include "bench/hysteresis_loop.hpp"
 #include "bench/runner.hpp"
+#include "bench/shard.hpp"
 #include "core/build_info.hpp"
 #include "plugins/loader.hpp"
 #include "reports/compare.hpp"
+#include "reports/merge.hpp"
 #include "reports/reproduction.hpp"
 #include "reports/summary.hpp"
 
@@ -88,6 +90,8 @@ struct RunArgs {
   RunOptions options;
   bool no_timing = false;
   std::string html;
+  std::string shard;
+  std::size_t list_shards = 0;
 };
 
 Suite resolve_suite(const std::string& arg, const Registries& reg) {
@@ -109,7 +113,15 @@ int run_command(const Registries& reg, RunArgs args) {
   // Without --traces, the page's traces are temporary.
   const bool page_traces = !args.html.empty() && args.options.traces_dir.empty();
   if (page_traces) args.options.traces_dir = (std::filesystem::path(args.html) / ".traces").string();
-  const report::Report r = run_suite(suite, reg, args.options, progress);
+  if (!args.shard.empty() && !args.html.empty()) {
+    throw ConfigError("--html: not with --shard (merge the shards, then ctrlbench report MERGED --out DIR)");
+  }
+  if (args.list_shards > 0) {
+    write_shard_plan(std::cout, suite, reg, args.options, args.list_shards);
+    return 0;
+  }
+  const report::Report r = args.shard.empty() ? run_suite(suite, reg, args.options, progress)
+                                              : run_shard(suite, reg, args.options, parse_shard_spec(args.shard), progress);
   report::write_atomically(r, args.out);
   report::write_summary(std::cout, r);
   std::cout << "\nreport: " << args.out << "\n";
@@ -164,6 +176,18 @@ int main(int argc, char** argv) {
                   "with --isolate: seconds a case may take before it is killed (status timeout)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+
+  run->add_option("--shard", run_args.shard, "run shard I/N only (0 <= I < N): a deterministic part of the cases, "
+                                             "balanced by steps; merge the N shard reports with `ctrlbench merge`");
+  run->add_option("--list-shards", run_args.list_shards, "print the items and steps of each of N shards, and run nothing")
+      ->check(CLI::Range(std::size_t{1}, kMaxShards));
+  std::vector<std::string> merge_in;
+  std::string merge_out;
+  auto* merge = app.add_subcommand("merge", "merge the shard reports of `ctrlbench run SUITE --shard I/N` into the report "
+                                            "one process would have written (exit 2, nothing written, for a missing, "
+                                            "duplicate or foreign shard)");
+  merge->add_option("shards", merge_in, "the N shard reports, in any order")->required();
+  merge->add_option("-o,--output", merge_out, "merged report, written atomically")->required();
 
   std::string repro_in, repro_out = "docs/reproduction.md";
   auto* reproduce = app.add_subcommand("reproduce", "write docs/reproduction.md from a report of the `reproduction` "
@@ -283,6 +307,10 @@ int main(int argc, char** argv) {
         report::write_text(std::cout, c, cmp_format == "md");
       }
       return c.regressed() ? 1 : 0;
+    }
+    if (*merge) {
+      report::merge_shard_files(merge_in, merge_out, std::cout);
+      return 0;
     }
     if (*reproduce) {
       const report::Report r = read_report_or_fail(repro_in);

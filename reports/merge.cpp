@@ -113,4 +113,20 @@ Report merge_shards(const std::vector<ShardInput>& shards) {
   return out;
 }
 
+void merge_shard_files(const std::vector<std::string>& paths, const std::string& output, std::ostream& os) {
+  std::vector<ShardInput> in;
+  for (const auto& path : paths) {
+    try {
+      in.push_back({path, read_report(path)});
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // unreadable or not a report: bad input, like a bad shard
+      throw ConfigError(e.what());
+    }
+  }
+  const Report r = merge_shards(in);
+  write_atomically(r, output);
+  os << "merged " << in.size() << " shards, " << r.runs.size() << " runs: " << output << "\n";
+}
+
 }  // namespace ctrlbench::report

@@ -5,6 +5,7 @@
 /// computed them (bit for bit: a double survives its JSON round trip). Timing stays as
 /// measured where each shard ran; each run's timing names its host.
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,10 @@ struct ShardInput {
 /// returns the merged report. Throws ConfigError naming the offending file (a report that is
 /// not a shard, a foreign or duplicate shard) or the missing shards.
 Report merge_shards(const std::vector<ShardInput>& shards);
+
+/// `ctrlbench merge`: reads the shard reports at `paths`, merges them and writes `output`
+/// atomically; prints one line to `os`. Any unreadable, missing, duplicate or foreign shard
+/// is a ConfigError before anything is written.
+void merge_shard_files(const std::vector<std::string>& paths, const std::string& output, std::ostream& os);
 
 }  // namespace ctrlbench::report
