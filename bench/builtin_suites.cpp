@@ -1,6 +1,7 @@
 #include "bench/builtin_suites.hpp"
 
 #include "bench/builtin_suites_data.hpp"  // generated from suites/*.json by CMake
+#include "core/json_file.hpp"
 
 namespace ctrlbench {
 
@@ -8,7 +9,7 @@ const std::vector<BuiltinSuite>& builtin_suites() {
   static const std::vector<BuiltinSuite> suites = [] {
     std::vector<BuiltinSuite> out;
     for (const char* text : kBuiltinSuiteTexts) {
-      nlohmann::json j = nlohmann::json::parse(text);
+      nlohmann::json j = parse_json_text(text, "a built-in suite", kConfigJsonLimits);
       out.push_back({j.at("name").get<std::string>(), j.value("description", std::string()), std::move(j)});
     }
     return out;

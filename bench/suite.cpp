@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include "bench/simulate.hpp"
+#include "core/json_file.hpp"
 #include "core/text_checks.hpp"
 
 namespace ctrlbench {
@@ -122,6 +124,29 @@ std::size_t find_display(const std::vector<ComponentSpec>& list, const std::stri
   fail(source, path, "\"" + name + "\" is not in the suite; known: " + known);
 }
 
+// Every reference's step count, shortened and full, known before anything runs: a period of
+// 1e-300 s or a duration of 1e308 s is a parse error, not a suite of failed cases.
+void check_step_counts(const Suite& s, const Registries& reg) {
+  for (std::size_t i = 0; i < s.references.size(); ++i) {
+    const ComponentSpec& r = s.references[i];
+    for (const bool full : {false, true}) {
+      try {
+        const auto reference = reg.references.create(r.name, effective_params(r, full));
+        SimConfig sim;
+        sim.dt_s = s.sim.dt_s;
+        sim.duration_s = s.sim.duration_s;
+        const long long steps = step_count(sim, *reference);
+        if (steps > kMaxStepsPerCase) {
+          throw ConfigError(std::to_string(steps) + " steps a case" + (full ? " with --full" : "") + ", more than the " +
+                            std::to_string(kMaxStepsPerCase) + " a case may have (sim.duration_s / sim.dt_s)");
+        }
+      } catch (const ConfigError& e) {
+        fail(s.source, "references[" + std::to_string(i) + "]", e.what());
+      }
+    }
+  }
+}
+
 }  // namespace
 
 nlohmann::json effective_params(const ComponentSpec& spec, bool full) {
@@ -193,6 +218,8 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
   s.budget.rate_hz = bv.number("rate_hz");
   s.budget.fraction = bv.number("fraction");
 
+  check_step_counts(s, reg);
+
   if (j.contains("cases")) {
     const auto& cases = j.at("cases");
     if (!cases.is_array()) fail(source, "cases", "expected a list, got " + kind_of(cases));
@@ -209,20 +236,7 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
 }
 
 Suite load_suite(const std::string& path, const Registries& reg) {
-  std::ifstream is(path);
-  if (!is) throw ConfigError(path + ": cannot open the suite file");
-  std::stringstream text;
-  text << is.rdbuf();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann's message carries the line and column: "parse error at line 3, column 5: ...".
-    std::string what = e.what();
-    const auto at = what.find("parse error");
-    throw ConfigError(path + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at)));
-  }
-  return parse_suite(j, path, reg);
+  return parse_suite(read_json_file(path, kConfigJsonLimits), path, reg);
 }
 
 std::vector<Case> expand_cases(const Suite& s, const std::string& filter) {

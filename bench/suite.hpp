@@ -15,6 +15,9 @@
 
 namespace ctrlbench {
 
+/// The most steps one case may have (minutes of simulation at a few ns a step).
+inline constexpr long long kMaxStepsPerCase = 10'000'000'000LL;
+
 /// One entry of `controllers`, `plants` or `references`.
 struct ComponentSpec {
   std::string name;        ///< registered name

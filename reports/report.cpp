@@ -12,6 +12,10 @@
 
 #include <unistd.h>
 
+#include "core/atomic_file.hpp"
+#include "core/json_file.hpp"
+#include "core/text_checks.hpp"
+
 namespace ctrlbench::report {
 namespace {
 
@@ -106,7 +110,8 @@ nlohmann::json to_json(const Report& r) {
 }
 
 Report from_json(const nlohmann::json& j, const std::string& source) {
-  if (!j.is_object() || j.value("schema", std::string()) != kSchema) {
+  const bool ours = j.is_object() && j.contains("schema") && j.at("schema").is_string() && j.at("schema") == kSchema;
+  if (!ours) {
     throw std::runtime_error(source + ": not a ctrlbench report (expected \"schema\": \"" + kSchema + "\")");
   }
   const auto version = j.find("schema_version");
@@ -129,6 +134,8 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
     std::set<std::string> ids;
     for (const auto& rj : j.at("runs")) {
       r.runs.push_back(run_from_json(rj));
+      // An id is drawn, printed and made a file name: printable text only (core/text_checks.hpp).
+      check_text(r.runs.back().id, source + ": runs[" + std::to_string(r.runs.size() - 1) + "].id", 4 * kMaxNameBytes + 32);
       if (!ids.insert(r.runs.back().id).second) {
         throw std::runtime_error(source + ": runs: two runs have the id " + r.runs.back().id);
       }
@@ -187,32 +194,11 @@ std::string file_stem(const std::string& id) {
 }
 
 void write_atomically(const Report& r, const std::filesystem::path& path) {
-  const std::string text = to_json(r).dump(2) + "\n";
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    os << text;
-    os.flush();
-    if (!os) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      throw std::runtime_error("cannot write " + tmp.string());
-    }
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, to_json(r).dump(2) + "\n");
 }
 
 Report read_report(const std::filesystem::path& path) {
-  std::ifstream is(path);
-  if (!is) throw std::runtime_error(path.string() + ": cannot open");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(is);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
-  }
-  return from_json(j, path.string());
+  return from_json(read_json_file(path, kReportJsonLimits), path.string());
 }
 
 }  // namespace ctrlbench::report

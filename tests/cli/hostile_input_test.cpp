@@ -69,5 +69,61 @@ TEST_F(Hostile, TheOutputDirectoryNeverReachesTheScript) {
   EXPECT_TRUE(fs::exists(dir_ / "pg\nsystem(\"touch pwned\")\n#" / "fig" / "step_1um_y.svg"));
 }
 
+TEST_F(Hostile, StepCountsOutOfReachAreParseErrors) {
+  const std::string sims[][2] = {
+      {R"({"dt_s": 1e-300})", "references[0]: sim.duration_s/sim.dt_s"},
+      {R"({"dt_s": 1e-8, "duration_s": 1e308})", "references[0]: sim.duration_s/sim.dt_s"},
+      {R"({"dt_s": 1e-9, "duration_s": 1000})", "more than the 10000000000 a case may have"},  // 1e12 steps
+  };
+  for (const auto& [sim, message] : sims) {
+    write("s.json", quick_suite({{"sim", sim}}));
+    const CommandResult r = in_dir("run s.json -o report.json");
+    EXPECT_EQ(r.code, 2) << sim << r.output;
+    EXPECT_THAT(r.output, HasSubstr(message)) << sim;
+    EXPECT_FALSE(fs::exists(dir_ / "report.json"));
+  }
+}
+
+TEST_F(Hostile, UnboundedJsonIsRefusedWithItsCause) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');  // overflowed the stack
+  const std::string cases[][2] = {
+      {quick_suite({{"description", deep}}), "nested deeper than 32 levels"},
+      {quick_suite({{"description", R"([["a"]])"}}), "description: expected a string"},
+      {quick_suite({{"description", "\"" + std::string(5000, 'x') + "\""}}), "description: 5000 bytes, more than the 4096"},
+      {R"({"name": "q", "name": "r", "controllers": ["pid"], "plants": ["li2014"], "references": ["step_1um"]})",
+       "duplicate key \"name\""},
+  };
+  for (const auto& [text, message] : cases) {
+    write("s.json", text);
+    const CommandResult r = in_dir("run s.json -o report.json");
+    EXPECT_EQ(r.code, 2) << message << r.output.substr(0, 300);
+    EXPECT_THAT(r.output, HasSubstr(message));
+    EXPECT_FALSE(fs::exists(dir_ / "report.json"));
+  }
+  for (const char* special : {"/dev/zero", "/tmp", "/dev/null"}) {
+    const CommandResult r = in_dir(std::string("run ") + special + " -o report.json");
+    EXPECT_EQ(r.code, 2) << special << r.output;
+    EXPECT_THAT(r.output, HasSubstr("not a regular file")) << special;
+    const CommandResult c = in_dir(std::string("compare ") + special + " " + special);
+    EXPECT_EQ(c.code, 2) << special << c.output;
+    EXPECT_THAT(c.output, HasSubstr("not a regular file")) << special;
+  }
+}
+
+TEST_F(Hostile, TheReportIsNeverWrittenThroughASymlinkOrOverADevice) {
+  write("q.json", quick_suite());
+  write("victim", "precious");
+  fs::create_symlink(dir_ / "victim", dir_ / "report.json");
+  const CommandResult r = in_dir("run q.json --no-timing -o report.json");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("is a symbolic link; refusing to write through it"));
+  std::ifstream victim(dir_ / "victim");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(victim), {}), "precious");
+  const CommandResult full = in_dir("run q.json --no-timing -o /dev/full");
+  EXPECT_EQ(full.code, 2) << full.output;
+  EXPECT_THAT(full.output, HasSubstr("/dev/full: exists and is not a regular file"));
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+}
+
 }  // namespace
 }  // namespace ctrlbench::testing
