@@ -199,7 +199,14 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
     if (!non_negative) {
       fail(source, "sim.seeds[" + std::to_string(i) + "]", "expected a non-negative integer, got " + kind_of(seeds[i]));
     }
-    s.sim.seeds.push_back(seeds[i].get<std::uint64_t>());
+    const auto seed = seeds[i].get<std::uint64_t>();
+    for (std::size_t k = 0; k < s.sim.seeds.size(); ++k) {
+      if (s.sim.seeds[k] == seed) {  // the same case twice, under one id
+        fail(source, "sim.seeds[" + std::to_string(i) + "]",
+             std::to_string(seed) + " is also sim.seeds[" + std::to_string(k) + "]; two cases would have one id");
+      }
+    }
+    s.sim.seeds.push_back(seed);
   }
 
   const ParamValues tv = settings(

@@ -74,6 +74,7 @@ TEST_F(Hostile, StepCountsOutOfReachAreParseErrors) {
       {R"({"dt_s": 1e-300})", "references[0]: sim.duration_s/sim.dt_s"},
       {R"({"dt_s": 1e-8, "duration_s": 1e308})", "references[0]: sim.duration_s/sim.dt_s"},
       {R"({"dt_s": 1e-9, "duration_s": 1000})", "more than the 10000000000 a case may have"},  // 1e12 steps
+      {R"({"dt_s": 1e-8, "duration_s": 1e-4, "seeds": [1, 2, 1]})", "sim.seeds[2]: 1 is also sim.seeds[0]"},
   };
   for (const auto& [sim, message] : sims) {
     write("s.json", quick_suite({{"sim", sim}}));
