@@ -1,10 +1,10 @@
 // Figures: any text becomes a title and nothing else, whatever it contains.
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <gmock/gmock.h>
@@ -56,6 +56,22 @@ class FigureTest : public ::testing::Test {
   fs::path dir_;
 };
 
+// The inner text of a quoted gnuplot string may hold only [A-Za-z0-9 ._+,:()/-] and escapes
+// \ooo. (Checked by hand, not with std::regex: GCC 12 warns inside <regex> under ASan.)
+static bool only_safe_characters_and_octal_escapes(const std::string& inner) {
+  const std::string safe = " ._+,:()/-";
+  const auto octal = [](char c) { return c >= '0' && c <= '7'; };
+  for (std::size_t i = 0; i < inner.size(); ++i) {
+    const char c = inner[i];
+    if (std::isalnum(static_cast<unsigned char>(c)) || safe.find(c) != std::string::npos) continue;
+    if (c != '\\' || i + 3 >= inner.size() || !octal(inner[i + 1]) || !octal(inner[i + 2]) ||
+        !octal(inner[i + 3]))
+      return false;
+    i += 3;
+  }
+  return true;
+}
+
 TEST(GnuplotString, KeepsOnlyAFixedSafeSetAndEscapesTheRestAsOctal) {
   for (const std::string& s : kHostile) {
     const std::string q = gnuplot_string(s);
@@ -63,7 +79,7 @@ TEST(GnuplotString, KeepsOnlyAFixedSafeSetAndEscapesTheRestAsOctal) {
     EXPECT_EQ(q.front(), '"');
     EXPECT_EQ(q.back(), '"');
     const std::string inner = q.substr(1, q.size() - 2);
-    EXPECT_TRUE(std::regex_match(inner, std::regex(R"(([A-Za-z0-9 ._+,:()/-]|\\[0-7]{3})*)"))) << s << " -> " << q;
+    EXPECT_TRUE(only_safe_characters_and_octal_escapes(inner)) << s << " -> " << q;
   }
   EXPECT_EQ(gnuplot_string("a'b"), "\"a\\047b\"");
   EXPECT_EQ(gnuplot_string("µ"), "\"\\302\\265\"");
