@@ -1,5 +1,6 @@
-# cmake --install: headers under include/ctrlbench/, libctrlbench, the ctrlbench executable,
-# and a CMake package: find_package(ctrlbench CONFIG REQUIRED) gives ctrlbench::sdk.
+# cmake --install: headers under include/ctrlbench/, libctrlbench, the ctrlbench and
+# ctrlbench_microbench executables, and a CMake package: find_package(ctrlbench CONFIG REQUIRED)
+# gives ctrlbench::sdk.
 include(CMakePackageConfigHelpers)
 
 set(CTRLBENCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ctrlbench)
@@ -9,6 +10,11 @@ install(TARGETS ctrlbench_framework ctrlbench_sdk EXPORT ctrlbench-targets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench)
 install(TARGETS ctrlbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(ctrlbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The microbenchmarks, which the README tells plugin authors to run with --plugin.
+if(TARGET ctrlbench_microbench)
+  install(TARGETS ctrlbench_microbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  set_target_properties(ctrlbench_microbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 # The SDK's headers: the folders a plugin's code may include from.
 foreach(dir core controllers plants references plugins)

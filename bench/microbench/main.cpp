@@ -16,8 +16,26 @@ namespace ctrlbench {
 void register_controller_benchmarks(const Registries& reg);
 }
 
+namespace {
+
+constexpr const char* kUsage =
+    "ctrlbench_microbench: Google Benchmark over every registered controller, plugins included.\n"
+    "  ctrlbench_microbench [--plugin PATH]... [Google Benchmark flags]\n"
+    "  --plugin PATH   load a plugin (.so) first: its controllers get BM_ControllerStep and\n"
+    "                  BM_ClosedLoop benchmarks like the built-ins (repeatable; the directories\n"
+    "                  in CTRLBENCH_PLUGIN_PATH are loaded too)\n"
+    "  e.g. --benchmark_filter=BM_ClosedLoop --benchmark_repetitions=5\n"
+    "       --benchmark_out=FILE --benchmark_out_format=json (compare.py reads it)\n"
+    "Google Benchmark's own flags:\n";
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace ctrlbench;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help") std::cout << kUsage << std::flush;  // then Google Benchmark's
+  }
   Registries reg = builtin_registries();
   std::vector<char*> rest{argv[0]};  // what is left for Google Benchmark
   try {

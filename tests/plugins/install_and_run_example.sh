@@ -32,4 +32,12 @@ if grep -q '"rmse_m": null' "$work/report.json"; then
   exit 1
 fi
 "$work/prefix/bin/ctrlbench" list controllers --plugin "$work/build/libsuper_twisting.so" | grep -q "super_twisting.*libsuper_twisting.so"
+# The installed microbenchmarks load the plugin too, and say so in --help.
+"$work/prefix/bin/ctrlbench_microbench" --help | grep -q -- "--plugin PATH"
+"$work/prefix/bin/ctrlbench_microbench" --plugin "$work/build/libsuper_twisting.so" \
+  --benchmark_filter='BM_ControllerStep/super_twisting$' --benchmark_min_time=0.01 > "$work/micro.log" 2>&1 || {
+  cat "$work/micro.log"
+  exit 1
+}
+grep -q "BM_ControllerStep/super_twisting" "$work/micro.log"
 echo "installed package, example plugin: ok"
