@@ -68,10 +68,16 @@ class Registry {
     return nullptr;
   }
 
-  /// The entry, or a ConfigError that lists the known names.
+  /// The entry, or a ConfigError that lists the known names (and, where no plugin has added
+  /// any, says how a plugin's names get in: the usual cause for a newcomer).
   const Entry& get(const std::string& name) const {
     if (const Entry* e = find(name)) return *e;
-    throw ConfigError("unknown " + kind_ + " '" + name + "'; known: " + names_joined());
+    const bool only_builtins = std::all_of(entries_.begin(), entries_.end(),
+                                           [](const Entry& e) { return e.origin == "built-in"; });
+    throw ConfigError("unknown " + kind_ + " '" + name + "'; known: " + names_joined() +
+                      (only_builtins ? "; no plugin is loaded: a plugin's " + kind_ +
+                                           " needs --plugin PATH or CTRLBENCH_PLUGIN_PATH"
+                                     : std::string()));
   }
 
   /// Validates `params` against the entry's specs, then builds.

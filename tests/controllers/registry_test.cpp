@@ -54,6 +54,20 @@ TEST(ControllerRegistry, UnknownNameListsTheKnownOnes) {
               AllOf(HasSubstr("unknown controller 'smc'"), HasSubstr("tsm_smdo, tsm, bl_smc, pid")));
 }
 
+TEST(ControllerRegistry, UnknownNameHintsAtPluginsOnlyWhereNoneIsLoaded) {
+  EXPECT_THAT(error_of("super_twisting", nullptr), HasSubstr("no plugin is loaded: a plugin's controller needs --plugin"));
+  ControllerRegistry with_plugin = testing::registries().controllers;
+  with_plugin.add({"mine", "from a plugin", {}, [](const ParamValues&) { return std::unique_ptr<Controller>(); },
+                   "libmine.so"});
+  try {
+    with_plugin.get("super_twisting");
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("unknown controller 'super_twisting'"), HasSubstr("mine"),
+                                ::testing::Not(HasSubstr("--plugin"))));
+  }
+}
+
 TEST(ControllerRegistry, Table2IsTheDefault) {
   const auto& e = testing::registries().controllers.get("tsm_smdo");
   const ParamValues v = validate_params(e.specs, nullptr, "tsm_smdo");
