@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages ctrlbench builds with, if any is missing.
-# As root it runs apt-get; otherwise it prints the exact install line and stops.
+#   scripts/setup.sh               the build packages (required)
+#   scripts/setup.sh --test-tools  also the tools some tests drive: Chromium (the HTML page's
+#                                  browser test), slurm-wlm and munge (a real local Slurm),
+#                                  GNU parallel; without them those tests are skipped, loudly
+# As root it runs apt-get; otherwise it prints the exact install line: missing build packages
+# stop it (exit 1), missing test tools only warn.
 # Idempotent: with everything present it only says so.
 set -euo pipefail
 
@@ -14,27 +19,38 @@ packages=(
 if [ "${CTRLBENCH_WITH_TOOLS:-0}" = 1 ]; then
   packages+=(libbenchmark-tools)
 fi
+test_tools=()
+if [ "${1:-}" = --test-tools ]; then
+  test_tools=(chromium slurm-wlm munge parallel)
+fi
 
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
+missing_of() {
+  local p
+  for p in "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+      printf '%s\n' "$p"
+    fi
+  done
+}
+mapfile -t missing < <(missing_of "${packages[@]}")
+mapfile -t missing_tools < <(missing_of "${test_tools[@]}")
+wanted=("${missing[@]}" "${missing_tools[@]}")
 
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#packages[@]} build packages are installed"
+if [ ${#wanted[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} build packages${test_tools[*]:+ and ${#test_tools[@]} test tools} are installed"
   exit 0
 fi
 
-line="apt-get install -y --no-install-recommends ${missing[*]}"
+line="apt-get install -y --no-install-recommends ${wanted[*]}"
 if [ "$(id -u)" -ne 0 ]; then
-  echo "setup: missing packages: ${missing[*]}" >&2
+  echo "setup: missing packages: ${wanted[*]}" >&2
   echo "setup: run as root:  apt-get update && $line" >&2
-  exit 1
+  if [ ${#missing[@]} -gt 0 ]; then exit 1; fi
+  echo "setup: going on without the test tools: the tests that need them are skipped" >&2
+  exit 0
 fi
 
-echo "setup: installing ${missing[*]}"
+echo "setup: installing ${wanted[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 $line

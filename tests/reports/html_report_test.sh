@@ -38,7 +38,7 @@ print(f"html report: {len(figures)} figures checked")
 PY
 
 if ! command -v chromium > /dev/null; then
-  echo "SKIP browser check: chromium is not installed (apt-get install chromium; .ci/run installs it)"
+  echo "SKIP browser check: chromium is not installed (apt-get install chromium; scripts/setup.sh --test-tools installs it)"
   exit 77
 fi
 flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The GNU parallel recipe of README.md: 4 shards as 4 local jobs, 2 at a time, then merge,
 # give the report of one process, bit for bit in results. Skipped (exit 77) where GNU parallel
-# is missing (.ci/run installs it).
+# is missing (scripts/setup.sh --test-tools installs it).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/recipe_common.sh"
 trap 'rm -rf "$work"' EXIT
-command -v parallel >/dev/null || skip "GNU parallel is missing (Debian parallel; .ci/run installs it)"
+command -v parallel >/dev/null || skip "GNU parallel is missing (Debian parallel; scripts/setup.sh --test-tools installs it)"
 
 recipe_single_run
 mkdir -p "$work/shards"

@@ -2,7 +2,7 @@
 # The Slurm recipe on a real single-node Slurm started here: the job array of
 # scripts/slurm/ctrlbench.sbatch (4 shards) and scripts/slurm/merge.sbatch after it
 # (--dependency=afterok) give the report of one process, bit for bit in results.
-# Skipped (exit 77) where slurm-wlm or munge is missing (.ci/run installs them).
+# Skipped (exit 77) where slurm-wlm or munge is missing (scripts/setup.sh --test-tools installs them).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 source "$here/recipe_common.sh"
@@ -11,7 +11,7 @@ trap 'local_slurm_stop; rm -rf "$work"' EXIT
 trap 'exit 130' INT TERM
 
 missing=$(local_slurm_missing)
-[ -z "$missing" ] || skip "no local Slurm: missing $missing (Debian slurm-wlm and munge; .ci/run installs them)"
+[ -z "$missing" ] || skip "no local Slurm: missing $missing (Debian slurm-wlm and munge; scripts/setup.sh --test-tools installs them)"
 
 t0=$SECONDS
 recipe_single_run
