@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "controller_fixtures.hpp"
+#include "registry_names.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -12,6 +13,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
+// Every registered controller, taken from the registry: a new one is covered by itself.
 class EveryController : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryController, RunsAClosedLoopThatConverges) {
@@ -22,7 +24,19 @@ TEST_P(EveryController, RunsAClosedLoopThatConverges) {
   for (double u : run.trace.u) ASSERT_TRUE(std::isfinite(u));
 }
 
-INSTANTIATE_TEST_SUITE_P(Builtins, EveryController, ::testing::Values("tsm_smdo", "tsm", "bl_smc", "pid"));
+TEST_P(EveryController, DeclaresValidDefaultsAndFiniteProbes) {
+  const auto& entry = testing::registries().controllers.get(GetParam());
+  EXPECT_FALSE(entry.description.empty()) << GetParam();
+  for (const ParamSpec& spec : entry.specs) EXPECT_FALSE(spec.description.empty()) << GetParam() << "." << spec.name;
+  const auto run = testing::run_loop(GetParam(), nullptr, "li2014", nullptr, "sine_100hz", nullptr, 1e-8, 1e-4, 10);
+  ASSERT_EQ(run.trace.probes.size(), run.controller->probe_names().size());
+  for (std::size_t i = 0; i < run.trace.probes.size(); ++i) {
+    for (double v : run.trace.probes[i]) ASSERT_TRUE(std::isfinite(v)) << GetParam() << ": " << run.trace.probe_names[i];
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtins, EveryController, ::testing::ValuesIn(testing::builtin_controller_names()),
+                         testing::param_name);
 
 std::string error_of(const std::string& name, const nlohmann::json& params) {
   try {
@@ -50,8 +64,10 @@ TEST(ControllerRegistry, BadParametersNameFieldValueAndRange) {
 }
 
 TEST(ControllerRegistry, UnknownNameListsTheKnownOnes) {
-  EXPECT_THAT(error_of("smc", nullptr),
-              AllOf(HasSubstr("unknown controller 'smc'"), HasSubstr("tsm_smdo, tsm, bl_smc, pid")));
+  std::string known;
+  for (const std::string& name : testing::builtin_controller_names()) known += (known.empty() ? "" : ", ") + name;
+  EXPECT_THAT(error_of("smc", nullptr), AllOf(HasSubstr("unknown controller 'smc'"), HasSubstr("known: " + known)));
+  EXPECT_THAT(known, HasSubstr("tsm_smdo, tsm, bl_smc, pid"));  // the paper's four, in order
 }
 
 TEST(ControllerRegistry, UnknownNameHintsAtPluginsOnlyWhereNoneIsLoaded) {
