@@ -72,6 +72,17 @@ TEST(Metrics, SineErrorRmsIsAmplitudeOverRoot2) {
   EXPECT_FALSE(m.count("stairs"));
 }
 
+TEST(Metrics, LargestErrorIsTheLargestMagnitudeEvenWhenItIsNegative) {
+  // e = A·sin(ωt) − A/2 over one period: the largest |e| is 1.5·A, below r, at t = 3/(4f);
+  // the largest signed e is only A/2.
+  const double A = 2e-9, f = 100.0, dt = 1e-7;
+  const Metrics m = feed(MetricsConfig{}, 1.0 / f, dt, [&](double t) { return A * std::sin(2 * kPi * f * t) - A / 2; },
+                         [](double) { return 0.0; });
+  EXPECT_NEAR(m.at("max_abs_error_m"), 1.5 * A, 1e-6 * A);
+  EXPECT_NEAR(m.at("error_at_max_m"), -1.5 * A, 1e-6 * A);
+  EXPECT_NEAR(m.at("time_at_max_s"), 0.75 / f, dt);
+}
+
 TEST(Metrics, RampIntegralsMatchTheirClosedForms) {
   // e = a·t over [0, T]: IAE = aT²/2, ISE = a²T³/3, ITAE = aT³/3 (rectangle sums: O(dt/T)).
   const double a = 2.0, T = 1.0, dt = 1e-6;

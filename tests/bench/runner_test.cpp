@@ -1,5 +1,10 @@
 // Running suites: determinism across thread counts, failures as results.
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -9,12 +14,13 @@
 namespace ctrlbench {
 namespace {
 
-report::Report run(const nlohmann::json& j, unsigned threads, bool timing = false) {
+report::Report run(const nlohmann::json& j, unsigned threads, bool timing = false, const std::string& traces = "") {
   static const Registries reg = testing::registries_with_test_controllers();
   const Suite s = parse_suite(j, "test suite", reg);
   RunOptions opt;
   opt.threads = threads;
   opt.timing = timing;
+  opt.traces_dir = traces;
   Progress quiet(null_stream(), false);
   return run_suite(s, reg, opt, quiet);
 }
@@ -90,6 +96,41 @@ TEST(Runner, TimingOrdersItsQuantilesAndJudgesTheBudget) {
   EXPECT_TRUE(pid.timing->meets_budget);
   EXPECT_FALSE(slow.timing->meets_budget);
   EXPECT_GT(pid.timing->max_rate_hz, slow.timing->max_rate_hz);
+}
+
+// The u column (5th) of a trace CSV.
+std::vector<double> u_column(const std::filesystem::path& csv) {
+  std::ifstream is(csv);
+  std::string line;
+  std::getline(is, line);  // header
+  std::vector<double> u;
+  while (std::getline(is, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int i = 0; i < 5; ++i) std::getline(row, cell, ',');
+    u.push_back(std::stod(cell));
+  }
+  return u;
+}
+
+TEST(Runner, AutoDecimationKeepsASignalThatAlternatesEveryPeriodAlternating) {
+  // 44 000 steps for 20 000 rows: every 2nd row would show one sign only (aliasing the
+  // chattering to a constant); an odd decimation keeps the alternation.
+  const auto dir = std::filesystem::temp_directory_path() / ("ctrlbench_decimation_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const nlohmann::json j = {{"name", "decimation"},
+                            {"controllers", {"alternating_test"}},
+                            {"plants", {"linear2"}},
+                            {"references", {"step_1um"}},
+                            {"sim", {{"dt_s", 1e-8}, {"duration_s", 4.4e-4}}}};
+  const report::Report r = run(j, 1, false, dir.string());
+  ASSERT_EQ(r.runs.at(0).status, "ok");
+  const std::vector<double> u = u_column(dir / (report::file_stem(r.runs[0].id) + ".csv"));
+  ASSERT_GT(u.size(), 10000u);
+  ASSERT_LT(u.size(), 20000u);  // decimated
+  for (std::size_t i = 1; i < u.size(); ++i) ASSERT_LT(u[i] * u[i - 1], 0.0) << "row " << i;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -35,6 +35,31 @@ TEST(Simulate, RecordsDecimatedRowsAndCountsSteps) {
   EXPECT_THAT(csv.str(), ::testing::StartsWith("t_s,r_m,y_m,e_m,u_v\n0,"));
 }
 
+TEST(Simulate, MetricsAreOfTheTruePositionNotOfTheSensorsReading) {
+  // Open loop, the input does not depend on the measurement: the true position is the same
+  // with a noisy, quantised sensor as with the ideal one, and so must the metrics be. Noise
+  // of 20 nm would otherwise dominate the RMSE and max |e| of these errors of some 100 nm.
+  const Registries reg = builtin_registries();
+  auto reference = reg.references.create("sine_100hz", nullptr);
+  const Reference& ref = *reference;
+  SimConfig sim;
+  sim.dt_s = 1e-7;
+  sim.duration_s = 2e-3;
+  sim.seed = 3;
+  auto run = [&](const nlohmann::json& sensor) {
+    auto plant = reg.plants.create("li2014", sensor);
+    auto input = constant_input(0.6);
+    MetricsAccumulator acc(metrics_config(ref, sim.dt_s, step_count(sim, ref)));
+    const Trace tr = simulate(*plant, *input, ref, sim, &acc);
+    return std::make_pair(tr, acc.finish());
+  };
+  const auto [ideal_trace, ideal] = run(nullptr);
+  const auto [noisy_trace, noisy] = run({{"noise_std_m", 2e-8}, {"quantum_m", 1e-9}});
+  EXPECT_EQ(noisy_trace.y, ideal_trace.y);
+  EXPECT_EQ(noisy, ideal);
+  EXPECT_EQ(ideal, trace_metrics(ideal_trace, ref));  // the trace's y is the true position too
+}
+
 TEST(Simulate, ADivergingRunIsAResultNotAnError) {
   const Registries reg = builtin_registries();
   auto plant = reg.plants.create("linear2", nullptr);

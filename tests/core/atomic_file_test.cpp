@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/file_size_limit.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config_error.hpp"
 
@@ -59,6 +60,29 @@ TEST_F(AtomicFile, ReplacesARegularFileAndLeavesNoTemporary) {
   EXPECT_EQ(entries(), 1u);
   write_file_atomically(dir_ / "sub/dir/r.json", "x");  // missing directories are made
   EXPECT_EQ(read(dir_ / "sub/dir/r.json"), "x");
+}
+
+// What makes the write atomic is the rename: the new text goes to a new file that replaces
+// the directory entry. A write in place (open with O_TRUNC) changes the old file itself,
+// which a reader holding it sees half-written.
+TEST_F(AtomicFile, ReplacesTheDirectoryEntryNeverTheOldFilesContent) {
+  std::ofstream(dir_ / "r.json") << "old";
+  fs::create_hard_link(dir_ / "r.json", dir_ / "held.json");  // what a reader still has open
+  write_file_atomically(dir_ / "r.json", "new");
+  EXPECT_EQ(read(dir_ / "r.json"), "new");
+  EXPECT_EQ(read(dir_ / "held.json"), "old");
+  EXPECT_EQ(fs::hard_link_count(dir_ / "held.json"), 1u);
+}
+
+// A write that fails halfway (here: the file size limit, EFBIG; in the field a full disk)
+// leaves the old file whole, and no temporary.
+TEST_F(AtomicFile, AWriteThatFailsHalfwayLeavesTheOldFileWhole) {
+  std::ofstream(dir_ / "r.json") << "old";
+  const std::string error = testing::error_with_file_size_limit(
+      4096, [&] { write_file_atomically(dir_ / "r.json", std::string(1 << 20, 'x')); });
+  EXPECT_THAT(error, HasSubstr("File too large"));
+  EXPECT_EQ(read(dir_ / "r.json"), "old");
+  EXPECT_EQ(entries(), 1u);
 }
 
 TEST_F(AtomicFile, NeverWritesThroughASymlinkNorTheOldPredictableName) {

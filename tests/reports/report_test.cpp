@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -5,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/file_size_limit.hpp"
 #include "reports/context.hpp"
 #include "reports/report.hpp"
 
@@ -101,6 +104,33 @@ TEST(Report, WritesAtomically) {
   std::filesystem::create_directories(blocked / "r.json");  // a directory where the file should go
   EXPECT_ANY_THROW(write_atomically(sample(), blocked / "r.json"));
   EXPECT_TRUE(std::filesystem::is_directory(blocked / "r.json"));
+  std::filesystem::remove_all(dir);
+}
+
+// The report a CI job or a colleague already has is replaced whole or not at all: a new report
+// that cannot be written in full (the file size limit here, a full disk in the field) leaves
+// the old one readable, and one that is written never changes the old file under a reader.
+TEST(Report, AFailedRewriteLeavesTheOldReportWhole) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ctrlbench_report_rewrite_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const auto path = dir / "r.json";
+  write_atomically(sample(), path);
+  const auto old_size = std::filesystem::file_size(path);
+  Report bigger = sample();
+  for (int i = 0; i < 200; ++i) {
+    bigger.runs.push_back(bigger.runs[0]);
+    bigger.runs.back().id += '/';  // in two steps: GCC 12 warns (-Wrestrict) on "/" + string
+    bigger.runs.back().id += std::to_string(i);
+  }
+  const std::string error =
+      testing::error_with_file_size_limit(old_size + 512, [&] { write_atomically(bigger, path); });
+  EXPECT_THAT(error, HasSubstr("File too large"));
+  EXPECT_EQ(read_report(path).runs.size(), 2u);
+
+  std::filesystem::create_hard_link(path, dir / "held.json");  // a reader's handle on the old report
+  write_atomically(bigger, path);
+  EXPECT_EQ(read_report(path).runs.size(), 202u);
+  EXPECT_EQ(read_report(dir / "held.json").runs.size(), 2u);
   std::filesystem::remove_all(dir);
 }
 
