@@ -7,24 +7,15 @@
 #include "controller_fixtures.hpp"
 #include "controllers/terminal_powers.hpp"
 #include "controllers/tsm_smdo.hpp"
+#include "reaching_law.hpp"
 
 namespace ctrlbench {
 namespace {
 
 constexpr double kTs = 1e-8;
 
-// Eq. (29): the reaching time of ṡ = −k1·s − k2·sig(s)^ρ from V = s²/2.
-double reaching_time(double s0, double k1, double k2, double rho) {
-  const double v = 0.5 * s0 * s0;
-  const double c = std::pow(2.0, (rho - 1) / 2) * k2;
-  return std::log((k1 * std::pow(v, (1 - rho) / 2) + c) / c) / (k1 * (1 - rho));
-}
-
-// Sampled at Ts with u held, s follows s[k+1] = s[k] − Ts·(k1·s[k] + k2·sig(s[k])^½): for
-// |s| small the power term overshoots zero and s settles on a period-2 cycle ±s* with
-// 2·s* = Ts·(k1·s* + k2·√s*), s* = (k2·Ts/(2 − k1·Ts))². That is the band a sampled
-// reaching law can hold: 5.7e-5 at 1 ns, 6.6e-3 at the paper's 10 ns (where u alternates).
-double quasi_sliding_band(double k1, double k2, double Ts) { return std::pow(k2 * Ts / (2 - k1 * Ts), 2); }
+using testing::quasi_sliding_band;
+using testing::reaching_time;
 
 TEST(TsmSmdo, SlidingVariableReachesItsBandWithinTheReachingTimeOfEq29) {
   // Nominal linear plant, F_d = 0: the model is exact, so only the reaching law acts on s.
