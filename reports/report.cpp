@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -127,6 +128,9 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
   if (!j.contains("runs") || !j.at("runs").is_array()) {
     throw std::runtime_error(source + ": runs: expected a list of runs");
   }
+  for (const char* key : {"context", "suite"}) {  // read by compare, the page and reproduce
+    if (!j.contains(key) || !j.at(key).is_object()) throw std::runtime_error(source + ": " + key + ": expected an object");
+  }
   try {
     Report r;
     r.context = j.at("context");
@@ -180,7 +184,9 @@ std::string format_metric(const Run& run, std::string_view key, const char* miss
 }
 
 std::string file_stem(const std::string& id) {
+  constexpr std::size_t kMaxStemBytes = 160;  // with a suffix and extension, under NAME_MAX (255)
   std::string out;
+  bool folded = false;
   for (char ch : id) {
     if (ch == '/') {
       out += "__";
@@ -188,7 +194,30 @@ std::string file_stem(const std::string& id) {
       out += ch;
     } else {
       out += '_';
+      folded = true;
     }
+  }
+  // "__" stands for '/': an underscore beside another or beside a '/' makes it ambiguous
+  // ("a_/b" and "a/_b" both give "a___b").
+  folded = folded || id.find("__") != std::string::npos || id.find("_/") != std::string::npos ||
+           id.find("/_") != std::string::npos;
+  if (!out.empty() && out[0] == '.') {  // no hidden file, no name "." or ".."
+    out[0] = '_';
+    folded = true;
+  }
+  if (out.size() > kMaxStemBytes) {
+    out.resize(kMaxStemBytes);
+    folded = true;
+  }
+  if (folded) {
+    // FNV-1a (64 bit) of the id itself: distinct ids keep distinct names. '~' is never in an
+    // unfolded name, so a folded one cannot take an unfolded one's place.
+    std::uint64_t h = 14695981039346656037ull;
+    for (const unsigned char ch : id) h = (h ^ ch) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    out += '~';
+    out.append(hex, 12);
   }
   return out;
 }

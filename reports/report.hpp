@@ -84,7 +84,10 @@ std::string row_label(const Run& run);
 /// does not apply or has no value: the cells of the summary and of the HTML tables.
 std::string format_metric(const Run& run, std::string_view key, const char* missing = "-");
 
-/// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name.
+/// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name. Characters other
+/// than letters, digits, '-', '_' and '.' (not first) fold to '_'; where folding (or cutting a long id to
+/// 160 bytes) could make two ids one name ("a b" and "a_b"), '~' and 12 hex digits of the id's
+/// hash follow, so distinct ids keep distinct files.
 std::string file_stem(const std::string& id);
 
 /// Writes `r` to a temporary file beside `path` and renames it over `path`: a failure leaves

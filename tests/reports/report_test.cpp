@@ -3,6 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -132,6 +135,24 @@ TEST(Report, AFailedRewriteLeavesTheOldReportWhole) {
   EXPECT_EQ(read_report(path).runs.size(), 202u);
   EXPECT_EQ(read_report(dir / "held.json").runs.size(), 2u);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Report, FileStemsOfDistinctIdsAreDistinctSafeAndBounded) {
+  EXPECT_EQ(file_stem("tsm_smdo/li2014/step_1um"), "tsm_smdo__li2014__step_1um");  // unfolded: as it was
+  const std::vector<std::string> ids = {
+      "a b/p/r", "a_b/p/r", "a.b/p/r", "a/b/p/r", "a__b/p/r", "a_/b/p/r", "a/_b/p/r", "a___b/p/r", "a\\b/p/r",
+      "a:b/p/r", "a\"b/p/r", "a'b/p/r", "a*b/p/r", "a b/p/r 1", "a b/p/r_1", "../../etc/p/r", "a\u00b5b/p/r",
+      std::string(300, 'x') + "/p/r", std::string(300, 'x') + "/p/r2", std::string(301, 'x') + "/p/r"};
+  std::set<std::string> stems;
+  for (const auto& id : ids) {
+    const std::string stem = file_stem(id);
+    EXPECT_TRUE(stems.insert(stem).second) << id << " and another id share the file name " << stem;
+    EXPECT_LE(stem.size() + std::string("_elog.svg").size(), 255u) << id;
+    EXPECT_EQ(stem.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_.~"),
+              std::string::npos) << stem;
+    EXPECT_NE(stem.substr(0, 1), ".") << id;  // never hidden, never "..": the '/' of "../" became "__"
+    EXPECT_EQ(file_stem(id), stem) << id;     // the same name on every call: the page finds the run's trace
+  }
 }
 
 }  // namespace
