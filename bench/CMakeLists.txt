@@ -9,7 +9,7 @@ endforeach()
 configure_file(builtin_suites_data.hpp.in ${PROJECT_BINARY_DIR}/generated/bench/builtin_suites_data.hpp @ONLY)
 
 target_sources(ctrlbench_framework PRIVATE builtin_suites.cpp builtins.cpp hysteresis_loop.cpp metrics.cpp recorded_inputs.cpp timing.cpp
-  child_process.cpp html_job.cpp progress.cpp runner.cpp shard.cpp simulate.cpp suite.cpp trace.cpp)
+  child_process.cpp html_job.cpp preflight.cpp progress.cpp run_estimate.cpp runner.cpp shard.cpp simulate.cpp suite.cpp trace.cpp)
 # SHA-256 of a suite, for the identity of its shards.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(ctrlbench_framework PRIVATE OpenSSL::Crypto)

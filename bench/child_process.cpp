@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,8 +10,15 @@
 #include <chrono>
 #include <cstring>
 
+#include "core/exception_text.hpp"
+#include "core/interrupts.hpp"
+#include "core/run_guard.hpp"
+#include "core/scratch.hpp"
+
 namespace ctrlbench {
 namespace {
+
+constexpr int kThrew = 5;  // the work threw; its text follows on the pipe
 
 bool write_all(int fd, const char* data, std::size_t n) {
   while (n > 0) {
@@ -28,21 +36,32 @@ bool write_all(int fd, const char* data, std::size_t n) {
 ChildResult run_in_child(const std::function<std::string()>& work, double timeout_s) {
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
+    // Its own process group, so that an interrupt kills it and whatever it started; and killed
+    // with the parent if the parent dies without cleaning up (SIGKILL, a crash).
+    ::setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(6);  // the parent died before the line above
+    unblock_interrupts_in_child();
     ::close(fds[0]);
     int code = 0;
     try {
       const std::string bytes = work();
       code = write_all(fds[1], bytes.data(), bytes.size()) ? 0 : 4;
-    } catch (...) {
-      code = 5;
+    } catch (...) {  // its text instead of a result
+      const std::string what = current_exception_text();
+      write_all(fds[1], what.data(), what.size());
+      code = kThrew;
     }
     ::close(fds[1]);
     ::_exit(code);  // no atexit handlers, no destructors of the parent's statics
   }
   ::close(fds[1]);
+  ::setpgid(pid, pid);  // also here: the group exists before anyone signals it
+  register_child(pid);
 
   ChildResult r;
   const auto deadline = std::chrono::steady_clock::now() +
@@ -66,7 +85,9 @@ ChildResult run_in_child(const std::function<std::string()>& work, double timeou
     r.bytes.append(buf, static_cast<std::size_t>(k));
   }
   ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
+  if (timed_out) ::kill(-pid, SIGKILL);
+  // Unregistered while it cannot yet be reaped: its pid is not reused before the waitpid.
+  unregister_child(pid);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -76,9 +97,19 @@ ChildResult run_in_child(const std::function<std::string()>& work, double timeou
   } else if (WIFSIGNALED(status)) {
     r.kind = ChildResult::Kind::crashed;
     r.what = "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  } else if (WEXITSTATUS(status) == kThrew) {
+    r.kind = ChildResult::Kind::threw;
+    r.what = r.bytes;
+    r.bytes.clear();
+  } else if (WEXITSTATUS(status) == kExitCalledInChild) {
+    r.kind = ChildResult::Kind::crashed;
+    r.what = "called exit() instead of returning (a plugin's code?)";
   } else if (WEXITSTATUS(status) != 0) {
     r.kind = ChildResult::Kind::crashed;
     r.what = "exited with code " + std::to_string(WEXITSTATUS(status));
+  } else if (r.bytes.empty()) {  // exit(0) called inside the work: it never returned
+    r.kind = ChildResult::Kind::crashed;
+    r.what = "exited with code 0 before sending its result (exit() called inside the case?)";
   }
   return r;
 }

@@ -9,9 +9,9 @@
 namespace ctrlbench {
 
 struct ChildResult {
-  enum class Kind { ok, crashed, timeout } kind = Kind::ok;
+  enum class Kind { ok, threw, crashed, timeout } kind = Kind::ok;
   std::string bytes;  ///< what the work returned, for Kind::ok
-  std::string what;   ///< how it ended otherwise: "killed by signal 11 (Segmentation fault)", ...
+  std::string what;   ///< how it ended otherwise: what it threw, "killed by signal 11 (Segmentation fault)", ...
 };
 
 /// Forks; the child runs `work` and sends back the bytes it returns. `timeout_s` ≤ 0: no

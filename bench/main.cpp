@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -14,9 +15,16 @@
 #include "bench/builtins.hpp"
 #include "bench/html_job.hpp"
 #include "bench/hysteresis_loop.hpp"
+#include "bench/preflight.hpp"
+#include "bench/run_estimate.hpp"
 #include "bench/runner.hpp"
 #include "bench/shard.hpp"
+#include "core/atomic_file.hpp"
 #include "core/build_info.hpp"
+#include "core/interrupts.hpp"
+#include "core/json_file.hpp"
+#include "core/run_guard.hpp"
+#include "core/scratch.hpp"
 #include "plugins/loader.hpp"
 #include "reports/compare.hpp"
 #include "reports/merge.hpp"
@@ -75,13 +83,20 @@ int run_demo(const Registries& reg, const std::string& plant_name, double amplit
   return 0;
 }
 
-// A report that cannot be read is bad input (exit 2), like a bad suite.
-report::Report read_report_or_fail(const std::string& path) {
+// A JSON input that cannot be read or understood is bad input (exit 2), like a bad suite, and
+// the message names the file.
+template <class Read>
+auto read_input(const std::string& path, Read read) {
   try {
-    return report::read_report(path);
-  } catch (const std::runtime_error& e) {
-    throw ConfigError(e.what());
+    return read();
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    throw ConfigError(what.find(path) != std::string::npos ? what : path + ": " + what);
   }
+}
+
+report::Report read_report_or_fail(const std::string& path) {
+  return read_input(path, [&] { return report::read_report(path); });
 }
 
 struct RunArgs {
@@ -92,6 +107,8 @@ struct RunArgs {
   std::string html;
   std::string shard;
   std::size_t list_shards = 0;
+  long long max_steps = RunLimits{}.max_steps;
+  bool force = false;
 };
 
 Suite resolve_suite(const std::string& arg, const Registries& reg) {
@@ -120,6 +137,23 @@ int run_command(const Registries& reg, RunArgs args) {
     write_shard_plan(std::cout, suite, reg, args.options, args.list_shards);
     return 0;
   }
+  check_run_targets({args.out, page_traces ? "" : args.options.traces_dir, args.html, suite.source});
+  const RunEstimate estimate = estimate_run(
+      suite, args.shard.empty() ? expand_cases(suite, args.options.filter)
+                                : select_shard(suite, reg, args.options, parse_shard_spec(args.shard)).cases,
+      reg, args.options);
+  write_estimate(std::cerr, estimate);
+  if (!args.force) check_estimate(estimate, machine_limits(args.max_steps, args.options.traces_dir));
+  const RunGuard guard(
+      "ctrlbench: exit() was called during the run (by a plugin?); no report was written." +
+          std::string(args.options.isolate ? "" : " Rerun with --isolate: each case then runs in its own process, "
+                                                  "one that exits ends as crashed and the suite goes on."),
+      args.options.isolate ? "ctrlbench: crashed during the run; no report was written."
+                           : "ctrlbench: crashed during the run; no report was written. If a plugin is at fault, "
+                             "rerun with --isolate: each case then runs in its own process, one that crashes ends "
+                             "as crashed and the suite goes on.");
+  std::optional<ScratchPath> page_scratch;  // removed on every way out, an interrupt included
+  if (page_traces) page_scratch.emplace(args.options.traces_dir);
   const report::Report r = args.shard.empty() ? run_suite(suite, reg, args.options, progress)
                                               : run_shard(suite, reg, args.options, parse_shard_spec(args.shard), progress);
   report::write_atomically(r, args.out);
@@ -127,7 +161,6 @@ int run_command(const Registries& reg, RunArgs args) {
   std::cout << "\nreport: " << args.out << "\n";
   if (!args.html.empty()) {
     render_html(r, reg, args.html, args.options.traces_dir, progress);
-    if (page_traces) std::filesystem::remove_all(args.options.traces_dir);
     std::cout << "page: " << (std::filesystem::path(args.html) / "index.html").string() << "\n";
   }
   return 0;
@@ -181,6 +214,12 @@ int main(int argc, char** argv) {
                                              "balanced by steps; merge the N shard reports with `ctrlbench merge`");
   run->add_option("--list-shards", run_args.list_shards, "print the items and steps of each of N shards, and run nothing")
       ->check(CLI::Range(std::size_t{1}, kMaxShards));
+  run->add_option("--max-steps", run_args.max_steps, "refuse a run of more control periods than this, all cases "
+                                                     "together, unless --force")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  run->add_flag("--force", run_args.force, "run even past --max-steps, this machine's memory or the free disk "
+                                           "space for traces (the estimate printed before every run)");
   std::vector<std::string> merge_in;
   std::string merge_out;
   auto* merge = app.add_subcommand("merge", "merge the shard reports of `ctrlbench run SUITE --shard I/N` into the report "
@@ -243,6 +282,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  handle_interrupts();
 
   try {
     Registries reg = builtin_registries();
@@ -279,24 +319,21 @@ int main(int argc, char** argv) {
     if (*page) {
       const report::Report r = read_report_or_fail(page_in);
       Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
-      render_html(r, reg, page_out, "", progress);
+      try {
+        render_html(r, reg, page_out, "", progress);
+      } catch (const ConfigError& e) {  // the report's suite cannot be run again
+        throw ConfigError(page_in + ": " + e.what());
+      }
       std::cout << "page: " << (std::filesystem::path(page_out) / "index.html").string() << "\n";
       return 0;
     }
     if (*cmp) {
-      report::Report base, next;
-      report::Policy policy = report::Policy::builtin();
-      try {
-        base = report::read_report(cmp_base);
-        next = report::read_report(cmp_new);
-        if (!cmp_policy.empty()) {
-          std::ifstream is(cmp_policy);
-          if (!is) throw std::runtime_error(cmp_policy + ": cannot open");
-          policy = report::Policy::parse(nlohmann::json::parse(is), cmp_policy);
-        }
-      } catch (const std::exception& e) {  // unreadable, another schema, a policy that does not parse
-        throw ConfigError(e.what());
-      }
+      const report::Report base = read_report_or_fail(cmp_base);
+      const report::Report next = read_report_or_fail(cmp_new);
+      const report::Policy policy =
+          cmp_policy.empty() ? report::Policy::builtin() : read_input(cmp_policy, [&] {
+            return report::Policy::parse(read_json_file(cmp_policy, kConfigJsonLimits), cmp_policy);
+          });
       const auto scope = cmp_only == "accuracy" ? report::Scope::accuracy
                          : cmp_only == "timing" ? report::Scope::timing
                                                 : report::Scope::all;
@@ -315,12 +352,9 @@ int main(int argc, char** argv) {
     if (*reproduce) {
       const report::Report r = read_report_or_fail(repro_in);
       std::ostringstream text;
-      report::write_reproduction(text, r, repro_in);
-      const std::filesystem::path out(repro_out);
-      if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-      std::ofstream os(out);
-      os << text.str();
-      if (!os) throw ConfigError("-o: cannot write " + repro_out);
+      read_input(repro_in, [&] { report::write_reproduction(text, r, repro_in); });  // a report of another suite
+      check_result_file(repro_out, "-o");
+      write_file_atomically(repro_out, text.str());
       std::cout << "wrote " << repro_out << "\n";
       return 0;
     }

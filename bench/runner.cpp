@@ -7,16 +7,23 @@
 #include <cstring>
 #include <type_traits>
 #include <filesystem>
-#include <fstream>
+#include <optional>
+#include <sstream>
 #include <thread>
 
 #include "bench/child_process.hpp"
 #include "bench/simulate.hpp"
+#include "core/atomic_file.hpp"
+#include "core/exception_text.hpp"
+#include "core/json_file.hpp"
 #include "reports/context.hpp"
 
 namespace ctrlbench {
 namespace {
 
+// Cases simulated together before their timing: what is held of recorded inputs is this many
+// cases' worth per thread, whatever the suite's size.
+constexpr std::size_t kBatchPerThread = 4;
 constexpr long long kTraceRows = 20000;  // rows a case's trace keeps when decimation is auto
 
 struct CaseOutput {
@@ -60,10 +67,7 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     sim.duration_s = s.sim.duration_s;
     sim.seed = c.seed;
     const long long steps = step_count(sim, *reference);
-    // Auto decimation is odd: a trace of a signal that alternates every step (a sampled
-    // sliding mode's u) then alternates too, instead of aliasing to one of its values.
-    sim.decimation = s.sim.decimation > 0 ? s.sim.decimation
-                                          : static_cast<int>(std::max(1LL, steps / kTraceRows) | 1);
+    sim.decimation = trace_decimation(steps, s.sim.decimation);
     sim.input_samples = opt.timing ? s.timing.samples : 0;
     MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, steps));
 
@@ -77,15 +81,15 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
 
     if (!opt.traces_dir.empty()) {
       const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (report::file_stem(c.id) + ".csv");
-      std::ofstream os(path);
-      trace.write_csv(os);
-      if (!os) throw std::runtime_error("cannot write the trace " + path.string());
+      std::ostringstream csv;
+      trace.write_csv(csv);
+      write_file_atomically(path, csv.str());  // never through a planted symlink, never half a file
     }
     out.inputs = std::move(trace.inputs);
     out.model = plant->nominal();
-  } catch (const std::exception& e) {
+  } catch (...) {  // a plugin may throw anything: an int, its own type
     run.status = "error";
-    run.error = e.what();
+    run.error = current_exception_text();
   }
   return out;
 }
@@ -122,7 +126,7 @@ CaseOutput decode(const std::string& in) {
   const auto n = take<std::size_t>(in, at);
   if (at + n > in.size()) throw std::runtime_error("truncated result from the case's process");
   CaseOutput o;
-  o.run = report::run_from_json(nlohmann::json::parse(in.substr(at, n)));
+  o.run = report::run_from_json(parse_json_text(in.substr(at, n), "the case's process", kReportJsonLimits));
   at += n;
   o.inputs.resize(take<std::size_t>(in, at));
   for (auto& s : o.inputs) s = take<Sample>(in, at);
@@ -132,7 +136,7 @@ CaseOutput decode(const std::string& in) {
 
 // What the parent knows of a case whose process did not come back.
 void mark_lost(report::Run& run, const ChildResult& child) {
-  run.status = child.kind == ChildResult::Kind::timeout ? "timeout" : "crashed";
+  run.status = child.kind == ChildResult::Kind::timeout ? "timeout" : child.kind == ChildResult::Kind::threw ? "error" : "crashed";
   run.error = child.what;
 }
 
@@ -156,7 +160,46 @@ report::Timing to_report(const TimingResult& t) {
           t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition, t.sketch_ns, {}};
 }
 
+// Replays a case's recorded inputs through a fresh controller (in a child with --isolate).
+// Every failure becomes the run's error: the suite goes on.
+void time_case(CaseOutput& o, const Suite& s, const Case& c, const Registries& reg, const RunOptions& opt,
+               const StepClock& clock) {
+  auto measure = [&] {
+    auto fresh = reg.controllers.create(o.run.controller, effective_params(s.controllers[c.controller], opt.full));
+    return to_report(time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock));
+  };
+  try {
+    if (!opt.isolate) {
+      o.run.timing = measure();
+      return;
+    }
+    const ChildResult child = run_in_child([&] { return report::to_json(measure()).dump(); }, opt.case_timeout_s);
+    if (child.kind == ChildResult::Kind::ok) {
+      o.run.timing = report::timing_from_json(parse_json_text(child.bytes, "the timing process", kReportJsonLimits));
+    } else {
+      mark_lost(o.run, child);
+      o.run.error = "timing: " + o.run.error;
+    }
+  } catch (...) {
+    o.run.status = "error";
+    o.run.error = "timing: " + current_exception_text();
+  }
+}
+
 }  // namespace
+
+int trace_decimation(long long steps, int suite_decimation) {
+  // Auto decimation is odd: a trace of a signal that alternates every step (a sampled
+  // sliding mode's u) then alternates too, instead of aliasing to one of its values.
+  return suite_decimation > 0 ? suite_decimation : static_cast<int>(std::max(1LL, steps / kTraceRows) | 1);
+}
+
+unsigned worker_threads(const RunOptions& opt, std::size_t cases) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  return static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(opt.threads ? opt.threads : hw, cases)));
+}
+
+std::size_t batch_size(unsigned threads) { return kBatchPerThread * std::max(1u, threads); }
 
 report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions& opt, Progress& progress) {
   return run_cases(s, expand_cases(s, opt.filter), reg, opt, progress);
@@ -165,72 +208,62 @@ report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions
 report::Report run_cases(const Suite& s, const std::vector<Case>& cases, const Registries& reg, const RunOptions& opt,
                          Progress& progress) {
   if (!opt.traces_dir.empty()) std::filesystem::create_directories(opt.traces_dir);
-  std::vector<CaseOutput> outputs(cases.size());
-
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = std::min<unsigned>(opt.threads ? opt.threads : hw, static_cast<unsigned>(cases.size()));
-  progress.phase("simulating", cases.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
-      try {
-        outputs[i] = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
-      } catch (const std::exception& e) {  // the isolation itself failed (fork, pipe, a truncated result)
-        outputs[i].run.id = cases[i].id;
-        outputs[i].run.status = "error";
-        outputs[i].run.error = e.what();
-      }
-      progress.done(cases[i].id, outputs[i].run.status, outputs[i].run.wall_s);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  progress.finish();
-
   report::Report r;
+  std::optional<StepClock> clock;
   if (opt.timing) {
-    // One case at a time, nothing else running: the measurement is not disturbed by the suite.
-    const StepClock clock = StepClock::calibrate();
-    r.context["calibration_kernel_ns"] = calibration_kernel_ns(clock);
-    std::size_t timed = 0;
-    for (const auto& o : outputs) timed += !o.inputs.empty();
-    progress.phase("timing", timed);
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      CaseOutput& o = outputs[i];
-      if (o.inputs.empty()) continue;
-      const auto t0 = std::chrono::steady_clock::now();
-      auto time_case = [&] {
-        auto fresh = reg.controllers.create(o.run.controller, effective_params(s.controllers[cases[i].controller], opt.full));
-        return to_report(time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock));
-      };
-      if (!opt.isolate) {
-        o.run.timing = time_case();
-      } else {
-        const ChildResult child = run_in_child(
-            [&] { return report::to_json(time_case()).dump(); }, opt.case_timeout_s);
-        if (child.kind == ChildResult::Kind::ok) {
-          o.run.timing = report::timing_from_json(nlohmann::json::parse(child.bytes));
-        } else {
-          mark_lost(o.run, child);
-          o.run.error = "timing: " + o.run.error;
-        }
-      }
-      progress.done(cases[i].id, "timed", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    }
-    progress.finish();
+    clock = StepClock::calibrate();
+    r.context["calibration_kernel_ns"] = calibration_kernel_ns(*clock);
   }
+
+  const unsigned threads = worker_threads(opt, cases.size());
+  // Batches: simulated on the pool, then timed one case at a time with nothing else running
+  // (the measurement is not disturbed by the suite). Only a batch's recorded inputs are held.
+  const std::size_t batch = batch_size(threads);
+  progress.phase(opt.timing ? "simulating and timing" : "simulating", cases.size());
+  for (std::size_t first = 0; first < cases.size(); first += batch) {
+    const std::size_t last = std::min(cases.size(), first + batch);
+    std::vector<CaseOutput> outputs(last - first);
+    std::atomic<std::size_t> next{first};
+    auto worker = [&] {
+      for (std::size_t i = next++; i < last; i = next++) {
+        CaseOutput& o = outputs[i - first];
+        try {
+          o = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
+        } catch (...) {  // the isolation itself failed (fork, pipe, a truncated result)
+          o.run.id = cases[i].id;
+          o.run.status = "error";
+          o.run.error = current_exception_text();
+        }
+        if (!opt.timing) progress.done(cases[i].id, o.run.status, o.run.wall_s);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < std::min<std::size_t>(threads, last - first); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    for (std::size_t i = first; i < last; ++i) {
+      CaseOutput& o = outputs[i - first];
+      if (opt.timing && !o.inputs.empty()) {
+        const auto t0 = std::chrono::steady_clock::now();
+        time_case(o, s, cases[i], reg, opt, *clock);
+        const double timed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        progress.done(cases[i].id, o.run.status + (o.run.timing ? ", timed" : ""), o.run.wall_s + timed_s);
+      } else if (opt.timing) {
+        progress.done(cases[i].id, o.run.status, o.run.wall_s);
+      }
+      r.runs.push_back(std::move(o.run));
+    }
+  }
+  progress.finish();
 
   r.context.update(report::build_context());
   // Where each run was timed: a merge of shards from several hosts keeps it per run.
-  for (auto& o : outputs) {
-    if (o.run.timing) o.run.timing->host = r.context.at("host").get<std::string>();
+  for (auto& run : r.runs) {
+    if (run.timing) run.timing->host = r.context.at("host").get<std::string>();
   }
   r.suite = s.as_given;
   r.suite["as_run"] = {{"source", s.source}, {"full", opt.full}, {"filter", opt.filter},
                        {"threads", threads}, {"cases", cases.size()}};
-  for (auto& o : outputs) r.runs.push_back(std::move(o.run));
   return r;
 }
 

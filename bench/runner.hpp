@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Runs a suite: every case's simulation on a pool of threads (bit-identical whatever the
-/// count: a case depends only on its configuration and seed), then every case's timing on
-/// one thread with nothing else running.
+/// Runs a suite: cases in batches, each batch's simulations on a pool of threads
+/// (bit-identical whatever the count: a case depends only on its configuration and seed),
+/// then each of its cases' timing on one thread with nothing else running. Memory held for
+/// timing is a batch's recorded inputs, whatever the suite's size.
 
 #include <string>
 
@@ -22,6 +23,17 @@ struct RunOptions {
   double case_timeout_s = 600;  ///< with isolate: a child still running after this is killed
 };
 
+/// One trace row every this many periods: `suite_decimation` if set (> 0), otherwise odd and
+/// about 20 000 rows.
+int trace_decimation(long long steps, int suite_decimation);
+
+/// The simulation threads for `cases` cases: `options.threads`, or the cores, at most one a case.
+unsigned worker_threads(const RunOptions& options, std::size_t cases);
+
+/// Cases simulated together, then timed, with `threads` threads.
+std::size_t batch_size(unsigned threads);
+
+/// Every exception becomes the case's error, the suite goes on.
 report::Report run_suite(const Suite& suite, const Registries& registries, const RunOptions& options,
                          Progress& progress);
 /// The same for the given cases only (a shard of `expand_cases`); `options.filter` is recorded

@@ -69,7 +69,7 @@ std::vector<long long> work_steps(const Suite& s, const std::vector<Case>& cases
     const ComponentSpec& rs = s.references[c.reference];
     try {
       steps.push_back(std::max(1LL, step_count(sim, *reg.references.create(rs.name, effective_params(rs, full)))));
-    } catch (const std::exception&) {  // the run reports it; here it only weighs nothing
+    } catch (...) {  // the run reports it (whatever was thrown); here it only weighs nothing
       steps.push_back(1);
     }
   }
@@ -143,28 +143,32 @@ void write_shard_plan(std::ostream& os, const Suite& s, const Registries& reg, c
   }
 }
 
-report::Report run_shard(const Suite& s, const Registries& reg, const RunOptions& opt, ShardSpec spec,
-                         Progress& progress) {
+ShardSelection select_shard(const Suite& s, const Registries& reg, const RunOptions& opt, ShardSpec spec) {
   const std::vector<Case> all = expand_cases(s, opt.filter);
   const std::vector<long long> steps = work_steps(s, all, reg, opt.full);
   const std::vector<std::size_t> shard_of = partition_by_steps(steps, spec.count);
-  std::vector<Case> mine;
-  std::vector<std::size_t> items;
-  long long my_steps = 0;
+  ShardSelection mine;
+  mine.total_items = all.size();
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (shard_of[i] != spec.index) continue;
-    mine.push_back(all[i]);
-    items.push_back(i);
-    my_steps += steps[i];
+    mine.cases.push_back(all[i]);
+    mine.items.push_back(i);
+    mine.steps += steps[i];
   }
-  report::Report r = run_cases(s, mine, reg, opt, progress);
+  return mine;
+}
+
+report::Report run_shard(const Suite& s, const Registries& reg, const RunOptions& opt, ShardSpec spec,
+                         Progress& progress) {
+  const ShardSelection mine = select_shard(s, reg, opt, spec);
+  report::Report r = run_cases(s, mine.cases, reg, opt, progress);
   r.shard = {{"index", spec.index},
              {"count", spec.count},
              {"suite_sha256", suite_sha256(s, opt)},
              {"build", build_identity()},
-             {"items", items},
-             {"total_items", all.size()},
-             {"steps", my_steps}};
+             {"items", mine.items},
+             {"total_items", mine.total_items},
+             {"steps", mine.steps}};
   return r;
 }
 

@@ -53,6 +53,15 @@ nlohmann::json build_identity();
 void write_shard_plan(std::ostream& os, const Suite& suite, const Registries& registries, const RunOptions& options,
                       std::size_t count);
 
+/// The cases of shard `spec`, their indices among all, their steps.
+struct ShardSelection {
+  std::vector<Case> cases;
+  std::vector<std::size_t> items;
+  long long steps = 0;
+  std::size_t total_items = 0;
+};
+ShardSelection select_shard(const Suite& suite, const Registries& registries, const RunOptions& options, ShardSpec spec);
+
 /// Runs shard `spec` of `suite`: the report of its items, with a "shard" block (index, count,
 /// suite_sha256, build, items: the items' indices among all, total_items, steps).
 report::Report run_shard(const Suite& suite, const Registries& registries, const RunOptions& options,

@@ -35,7 +35,7 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
   std::vector<double> probe_values(tr.probe_names.size());
   const auto want = static_cast<long long>(c.input_samples);
   const long long input_stride = want > 0 ? std::max(1LL, (n + want - 1) / want) : n + 1;
-  tr.inputs.reserve(c.input_samples);
+  tr.inputs.reserve(std::min<std::size_t>(c.input_samples, static_cast<std::size_t>(n)));  // a short run keeps n
   long long until_input = 0;
 
   int until_record = 0;

@@ -1,5 +1,6 @@
 #include "core/scratch.hpp"
 
+#include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
 
@@ -19,9 +20,16 @@ struct ScratchRegistry {
   std::vector<pid_t> children;
 };
 
-// Leaked on purpose: the interrupt thread may use it while static destructors run.
+// Leaked on purpose: the interrupt thread may use it while static destructors run. Held
+// across fork, so that a child (an isolated case, which writes its trace through a scratch
+// temporary) never inherits it locked by a thread that the fork did not copy.
 ScratchRegistry& registry() {
-  static auto* r = new ScratchRegistry;
+  static ScratchRegistry* r = [] {
+    auto* created = new ScratchRegistry;
+    ::pthread_atfork([] { registry().mutex.lock(); }, [] { registry().mutex.unlock(); },
+                     [] { registry().mutex.unlock(); });
+    return created;
+  }();
   return *r;
 }
 
@@ -72,7 +80,9 @@ void unregister_child(pid_t pid) {
 }
 
 void discard_scratch_and_children() {
-  std::lock_guard lock(registry().mutex);
+  // Never unlocked: nothing registers, or forks, between this and the exit that follows.
+  std::unique_lock lock(registry().mutex);
+  lock.release();
   for (const pid_t pid : registry().children) ::kill(-pid, SIGKILL);
   for (const auto& p : registry().paths) {
     std::error_code ignored;

@@ -2,7 +2,7 @@
 /// @file
 /// Scratch files and child processes that must not outlive an interrupted run. A scratch
 /// path is registered while it exists; a child is registered while it runs. On SIGINT or
-/// SIGTERM the interrupt handler (core/interrupts.hpp) removes every registered path and
+/// SIGTERM the interrupt thread (core/interrupts.hpp) removes every registered path and
 /// kills every registered child's process group before it exits.
 
 #include <sys/types.h>
@@ -14,7 +14,7 @@
 namespace ctrlbench {
 
 /// A file or directory removed (recursively) when this goes out of scope, unless released,
-/// and by the interrupt handler while it is registered.
+/// and by the interrupt thread while it is registered.
 class ScratchPath {
  public:
   explicit ScratchPath(std::filesystem::path path);
@@ -38,8 +38,9 @@ std::filesystem::path make_scratch_directory(const std::filesystem::path& parent
 void register_child(pid_t pid);
 void unregister_child(pid_t pid);
 
-/// For the interrupt handler: removes every registered scratch path and SIGKILLs every
-/// registered child's process group. Safe to call from a normal thread while others run.
+/// For the interrupt thread: removes every registered scratch path and SIGKILLs every
+/// registered child's process group. Safe to call from a normal thread while others run; it
+/// leaves the registry locked (nothing registers after it), so the process must exit next.
 void discard_scratch_and_children();
 
 /// Paths registered now (for tests).

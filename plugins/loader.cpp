@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/exception_text.hpp"
+#include "plugins/elf_check.hpp"
+
 namespace ctrlbench {
 
 void load_plugin(const std::string& path, Registries& registries) {
   if (!std::filesystem::exists(path)) throw ConfigError("plugin " + path + ": no such file");
+  check_elf_file(path);  // a truncated file would be a SIGBUS inside dlopen
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
@@ -24,7 +28,12 @@ void load_plugin(const std::string& path, Registries& registries) {
                       ": not a ctrlbench plugin (no entry point ctrlbench_plugin_register / "
                       "ctrlbench_plugin_abi_version; declare it with CTRLBENCH_PLUGIN)");
   }
-  const int version = abi();
+  int version = 0;
+  try {
+    version = abi();
+  } catch (...) {
+    throw ConfigError("plugin " + path + ": ctrlbench_plugin_abi_version threw: " + current_exception_text());
+  }
   if (version != kPluginAbiVersion) {
     dlclose(handle);
     throw ConfigError("plugin " + path + ": built for plugin ABI version " + std::to_string(version) +
@@ -34,8 +43,8 @@ void load_plugin(const std::string& path, Registries& registries) {
   Registrar registrar(registries, path);
   try {
     reg(registrar);
-  } catch (const std::exception& e) {
-    throw ConfigError("plugin " + path + ": " + e.what());
+  } catch (...) {  // a plugin may throw anything, an int or a type of its own
+    throw ConfigError("plugin " + path + ": registration failed: " + current_exception_text());
   }
 }
 

@@ -100,4 +100,93 @@ TEST(Plugins, IsolateSurvivesACrashAndAHang) {
   fs::remove_all(dir);
 }
 
+// A plugin cut short (a partial download): dlopen would map it and die of SIGBUS reading
+// past its end. Every length must be refused by name instead.
+TEST(Plugins, ATruncatedLibraryIsRefusedNotMapped) {
+  const auto size = fs::file_size(PLUGIN_good);
+  std::ifstream good(PLUGIN_good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(good)), {});
+  const fs::path cut = fs::temp_directory_path() / ("ctrlbench_truncated_" + std::to_string(::getpid()) + ".so");
+  for (const double fraction : {0.5, 0.25, 0.9, 0.999, 0.01}) {
+    const auto n = static_cast<std::size_t>(fraction * static_cast<double>(size));
+    std::ofstream(cut, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(n));
+    const Result r = run("list --plugin " + cut.string());
+    EXPECT_EQ(r.code, 2) << n << " of " << size << " bytes: " << r.output;
+    EXPECT_THAT(r.output, AllOf(HasSubstr(cut.string()), HasSubstr("not a loadable shared library"))) << n;
+  }
+  const Result fifo = run("list --plugin /dev/stdin < /dev/null");
+  EXPECT_EQ(fifo.code, 2) << fifo.output;
+  fs::remove(cut);
+}
+
+TEST(Plugins, ARegistrationThatThrowsANonStdValueIsALoadingError) {
+  const Result r = run(std::string("list --plugin ") + PLUGIN_throwing_register);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, AllOf(HasSubstr(PLUGIN_throwing_register),
+                              HasSubstr("registration failed: an exception of a type that is not std::exception")));
+}
+
+class HostilePlugin : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ctrlbench_hostile_plugin_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // A suite of `controllers` (a JSON list) and pid, run with the hostile plugin.
+  Result run_suite(const std::string& controllers, const std::string& flags) const {
+    std::ofstream(dir_ / "suite.json") << R"({"name": "hostile", "controllers": )" << controllers
+                                       << R"(, "plants": ["li2014"], "references": ["step_1um"],
+        "sim": {"dt_s": 1e-8, "duration_s": 1e-4}, "timing": {"samples": 500, "warmup": 50, "repetitions": 3}})";
+    return run("run " + (dir_ / "suite.json").string() + " " + flags + " --plugin " + PLUGIN_hostile + " --plugin " +
+               PLUGIN_misbehaving + " -o " + (dir_ / "report.json").string());
+  }
+  std::map<std::string, ctrlbench::report::Run> runs() const {
+    std::map<std::string, ctrlbench::report::Run> out;
+    for (auto& r : ctrlbench::report::read_report(dir_ / "report.json").runs) out[r.controller] = r;
+    return out;
+  }
+  fs::path dir_;
+};
+
+TEST_F(HostilePlugin, ExceptionsOfAnyTypeInAnyPhaseAreTheirCasesErrors) {
+  for (const char* flags : {"", "--isolate"}) {
+    const Result r = run_suite(R"(["test_throwing_constructor", "pid", "test_throwing_in_timing"])", flags);
+    ASSERT_EQ(r.code, 0) << flags << r.output;
+    auto by = runs();
+    ASSERT_EQ(by.size(), 3u);
+    EXPECT_EQ(by["pid"].status, "ok") << flags;
+    EXPECT_TRUE(by["pid"].timing.has_value()) << flags;
+    EXPECT_EQ(by["test_throwing_constructor"].status, "error") << flags;
+    EXPECT_THAT(by["test_throwing_constructor"].error, HasSubstr("not std::exception")) << flags;
+    EXPECT_EQ(by["test_throwing_in_timing"].status, "error") << flags;
+    EXPECT_THAT(by["test_throwing_in_timing"].error, AllOf(HasSubstr("timing: "), HasSubstr("not std::exception")))
+        << flags;
+    EXPECT_TRUE(std::isfinite(by["test_throwing_in_timing"].metrics.at("rmse_m"))) << flags;  // the simulation stands
+    fs::remove(dir_ / "report.json");
+  }
+}
+
+TEST_F(HostilePlugin, ExitFromStepIsNeverASilentSuccess) {
+  const Result alone = run_suite(R"(["pid", "test_exiting"])", "--threads 1");
+  EXPECT_EQ(alone.code, 3) << alone.output;
+  EXPECT_THAT(alone.output, AllOf(HasSubstr("exit() was called during the run"), HasSubstr("Rerun with --isolate")));
+  EXPECT_FALSE(fs::exists(dir_ / "report.json"));
+
+  const Result isolated = run_suite(R"(["pid", "test_exiting"])", "--isolate");
+  ASSERT_EQ(isolated.code, 0) << isolated.output;
+  auto by = runs();
+  EXPECT_EQ(by["pid"].status, "ok");
+  EXPECT_EQ(by["test_exiting"].status, "crashed");
+  EXPECT_THAT(by["test_exiting"].error, HasSubstr("called exit() instead of returning"));
+}
+
+TEST_F(HostilePlugin, ACrashWithoutIsolationSaysToRerunWithIsolate) {
+  const Result r = run_suite(R"(["test_crashing"])", "");
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, AllOf(HasSubstr("ctrlbench: crashed during the run"), HasSubstr("rerun with --isolate")));
+  EXPECT_FALSE(fs::exists(dir_ / "report.json"));
+}
+
 }  // namespace

@@ -1,0 +1,7 @@
+// A plugin whose registration throws what is not a std::exception.
+#include "plugins/plugin.hpp"
+
+CTRLBENCH_PLUGIN(registrar) {
+  (void)registrar;
+  throw 7;
+}
