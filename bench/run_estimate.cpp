@@ -20,6 +20,7 @@ constexpr double kBaseBytes = 16e6;             // the process, its libraries, t
 constexpr double kReportBytesPerRun = 64e3;     // a run in the report, its JSON tree and text (47 kB measured)
 constexpr double kCsvBytesPerValue = 25;        // "%.17g" and a comma
 constexpr double kTraceColumns = 4;             // t, r, y, u besides the probes
+constexpr double kProbesGuess = 8;              // TSM+SMDO has 4
 
 std::string bytes_text(double b) {
   const char* units[] = {"B", "kB", "MB", "GB", "TB", "PB"};
@@ -46,12 +47,15 @@ RunEstimate estimate_run(const Suite& s, const std::vector<Case>& cases, const R
   e.cases = cases.size();
   if (cases.empty()) return e;
   const std::vector<long long> steps = work_steps(s, cases, reg, opt.full);
-  std::vector<double> probes(s.controllers.size(), 0.0);
-  for (std::size_t i = 0; i < s.controllers.size(); ++i) {
+  // A controller's probes are known from an instance. With --isolate no controller is made in
+  // this process (a plugin's constructor may crash): an upper guess instead.
+  std::vector<double> probes(s.controllers.size(), kProbesGuess);
+  for (std::size_t i = 0; i < s.controllers.size() && !opt.isolate; ++i) {
     try {
       probes[i] = static_cast<double>(
           reg.controllers.create(s.controllers[i].name, effective_params(s.controllers[i], opt.full))->probe_names().size());
     } catch (...) {  // the run reports it
+      probes[i] = 0;
     }
   }
   const bool traces = !opt.traces_dir.empty();
