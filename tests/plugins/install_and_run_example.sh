@@ -31,9 +31,9 @@ if grep -q '"rmse_m": null' "$work/report.json"; then
   echo "a run has no RMSE" >&2
   exit 1
 fi
-"$work/prefix/bin/ctrlbench" list controllers --plugin "$work/build/libsuper_twisting.so" | grep -q "super_twisting.*libsuper_twisting.so"
+"$work/prefix/bin/ctrlbench" list controllers --plugin "$work/build/libsuper_twisting.so" | grep "super_twisting.*libsuper_twisting.so" > /dev/null
 # The installed microbenchmarks load the plugin too, and say so in --help.
-"$work/prefix/bin/ctrlbench_microbench" --help | grep -q -- "--plugin PATH"
+"$work/prefix/bin/ctrlbench_microbench" --help | grep -- "--plugin PATH" > /dev/null  # not -q: grep must read it all, or the writer dies of SIGPIPE (141) under pipefail
 "$work/prefix/bin/ctrlbench_microbench" --plugin "$work/build/libsuper_twisting.so" \
   --benchmark_filter='BM_ControllerStep/super_twisting$' --benchmark_min_time=0.01 > "$work/micro.log" 2>&1 || {
   cat "$work/micro.log"
