@@ -157,7 +157,7 @@ CaseOutput run_case_isolated(const Suite& s, const Case& c, const Registries& re
 report::Timing to_report(const TimingResult& t) {
   return {t.samples, t.min_ns, t.p50_ns, t.p90_ns, t.p99_ns, t.p999_ns, t.max_ns, t.mean_ns,
           t.batch_mean_ns, t.budget_ns, t.meets_budget, t.max_rate_hz, t.clock_overhead_ns,
-          t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition, t.sketch_ns, {}};
+          t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition, t.sketch_ns, {}, t.histogram};
 }
 
 // Replays a case's recorded inputs through a fresh controller (in a child with --isolate).

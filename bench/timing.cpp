@@ -156,6 +156,7 @@ TimingResult time_steps(Controller& controller, const NominalModel& model, doubl
   r.p99_ns = quantile(best, 0.99);
   r.p999_ns = quantile(best, 0.999);
   r.max_ns = best.back();
+  for (double ns : best) r.histogram.add(ns);
   r.meets_budget = r.p999_ns <= r.budget_ns;
   // The p99.9 fills the budget's fraction of a period at this rate; a step timed as 0 (below
   // the clock's resolution) is counted as 1 ns.

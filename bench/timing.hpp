@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controllers/controller.hpp"
+#include "core/step_histogram.hpp"
 
 namespace ctrlbench {
 
@@ -44,6 +45,8 @@ struct TimingResult {
   /// `ctrlbench compare` tests two runs on. A block lasts many clock steps, so unlike single
   /// steps below the clock's resolution its mean is not a rounding artefact.
   std::vector<double> sketch_ns;
+  /// Every timed step of the replay the quantiles come from: the whole distribution.
+  StepHistogram histogram;
 };
 
 inline constexpr std::size_t kSketchSize = 200;

@@ -26,6 +26,29 @@ double number(const nlohmann::json& j) {
   return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
 }
 
+// {"first_edge_ns", "bins_per_decade", "counts"}: the layout is fixed (core/step_histogram.hpp),
+// and a report with another one is refused rather than drawn wrong.
+nlohmann::json histogram_json(const StepHistogram& h) {
+  if (h.total() == 0) return nullptr;
+  return {{"first_edge_ns", StepHistogram::kFirstEdgeNs},
+          {"bins_per_decade", StepHistogram::kBinsPerDecade},
+          {"counts", h.counts()}};
+}
+
+StepHistogram histogram_from_json(const nlohmann::json& j) {
+  if (j.at("first_edge_ns").get<double>() != StepHistogram::kFirstEdgeNs ||
+      j.at("bins_per_decade").get<int>() != StepHistogram::kBinsPerDecade) {
+    throw std::runtime_error("timing.histogram: bins other than 10 a decade from 1 ns");
+  }
+  const nlohmann::json& counts = j.at("counts");
+  if (!counts.is_array() || counts.size() != StepHistogram::kBins) {
+    throw std::runtime_error("timing.histogram.counts: expected " + std::to_string(StepHistogram::kBins) + " counts");
+  }
+  StepHistogram h;
+  for (std::size_t i = 0; i < StepHistogram::kBins; ++i) h.counts()[i] = counts[i].get<std::uint64_t>();
+  return h;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const Timing& t) {
@@ -35,7 +58,7 @@ nlohmann::json to_json(const Timing& t) {
           {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
           {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns},
           {"repetitions", t.repetitions}, {"p999_ns_worst_repetition", t.p999_ns_worst_repetition},
-          {"sketch_ns", t.sketch_ns}, {"host", t.host}};
+          {"sketch_ns", t.sketch_ns}, {"host", t.host}, {"histogram", histogram_json(t.histogram)}};
 }
 
 Timing timing_from_json(const nlohmann::json& j) {
@@ -58,6 +81,7 @@ Timing timing_from_json(const nlohmann::json& j) {
   t.p999_ns_worst_repetition = number(j.value("p999_ns_worst_repetition", nlohmann::json(0.0)));
   t.sketch_ns = j.value("sketch_ns", std::vector<double>{});
   t.host = j.value("host", std::string());
+  if (j.contains("histogram") && !j.at("histogram").is_null()) t.histogram = histogram_from_json(j.at("histogram"));
   return t;
 }
 
@@ -137,7 +161,11 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
     r.suite = j.at("suite");
     std::set<std::string> ids;
     for (const auto& rj : j.at("runs")) {
-      r.runs.push_back(run_from_json(rj));
+      try {
+        r.runs.push_back(run_from_json(rj));
+      } catch (const std::runtime_error& e) {  // a value of the right type that is wrong
+        throw std::runtime_error(source + ": runs[" + std::to_string(r.runs.size()) + "]." + e.what());
+      }
       // An id is drawn, printed and made a file name: printable text only (core/text_checks.hpp).
       check_text(r.runs.back().id, source + ": runs[" + std::to_string(r.runs.size() - 1) + "].id", 4 * kMaxNameBytes + 32);
       if (!ids.insert(r.runs.back().id).second) {

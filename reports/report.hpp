@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/step_histogram.hpp"
 #include "reports/metric_table.hpp"
 
 namespace ctrlbench::report {
@@ -36,6 +37,7 @@ struct Timing {
   double p999_ns_worst_repetition = 0;
   std::vector<double> sketch_ns;  ///< per-step means of 200 consecutive blocks of steps
   std::string host;               ///< where it was timed (empty in reports that predate it)
+  StepHistogram histogram;        ///< every timed step (empty in reports that predate it)
 };
 
 struct Run {

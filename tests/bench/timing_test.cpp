@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/timing.hpp"
+#include "test_controllers.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -90,6 +91,20 @@ TEST(Timing, QuantilesComeFromTheLeastDisturbedReplay) {
     EXPECT_GE(r.p999_ns_worst_repetition, 1e3 * kSpikeUs) << "slow replay " << slow;
     EXPECT_LT(r.p999_ns, 1e3 * kSpikeUs) << "slow replay " << slow;
     EXPECT_LT(r.p99_ns, 1e3 * kSpikeUs) << "slow replay " << slow;
+  }
+}
+
+TEST(Timing, TheHistogramHoldsEveryTimedStepAndBracketsTheReportedQuantiles) {
+  testing::SlowController c;
+  const std::vector<Sample> inputs(3000, Sample{0.0, 1e-6, 0.0, 0.0, 0.0, 0.0});
+  const TimingResult r = time_steps(c, NominalModel{}, 1e-5, inputs, TimingConfig{2000, 100, 2}, Budget{}, StepClock::calibrate());
+  ASSERT_EQ(r.histogram.total(), r.samples);
+  // The quantiles and the histogram come from the same replay: each quantile lies in the bin
+  // whose upper edge the histogram gives for it.
+  for (auto [q, value] : {std::pair{0.5, r.p50_ns}, {0.99, r.p99_ns}, {0.999, r.p999_ns}, {1.0, r.max_ns}}) {
+    const double edge = r.histogram.quantile_upper_edge(q);
+    EXPECT_LT(value, edge) << q;
+    EXPECT_GE(value, StepHistogram::lower_edge(StepHistogram::bin_of(edge) - 1)) << q;
   }
 }
 

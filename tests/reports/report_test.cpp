@@ -34,7 +34,8 @@ Report sample() {
   a.status = "ok";
   a.integrator = "exact";
   a.metrics = {{"rmse_m", 6.3e-8}, {"settling_time_s", std::nan("")}};
-  a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70, {18.0, 22.0}, "node1"};
+  a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70, {18.0, 22.0}, "node1", {}};
+  for (double ns : {0.0, 10.0, 20.0, 20.0, 3e9}) a.timing->histogram.add(ns);
   a.steps = 500000;
   a.wall_s = 0.05;
   Run b = a;
@@ -64,10 +65,32 @@ TEST(Report, RoundTripsThroughJson) {
   EXPECT_TRUE(std::isnan(back.runs[0].metrics.at("settling_time_s")));
   EXPECT_EQ(back.runs[0].timing->p999_ns, 50);
   EXPECT_EQ(back.runs[0].timing->host, "node1");
+  EXPECT_EQ(back.runs[0].timing->histogram.counts(), r.runs[0].timing->histogram.counts());
+  EXPECT_EQ(back.runs[0].timing->histogram.total(), 5u);
   EXPECT_EQ(back.runs[0].seed, 7u);
   EXPECT_EQ(back.runs[1].status, "diverged");
   EXPECT_EQ(back.runs[1].diverged_at_s, 1e-4);
   EXPECT_EQ(to_json(back), j);
+}
+
+TEST(Report, AHistogramOfAnotherLayoutIsRefusedNotRedrawn) {
+  nlohmann::json j = to_json(sample());
+  nlohmann::json& h = j["runs"][0]["timing"]["histogram"];
+  nlohmann::json bad = h;
+  bad["bins_per_decade"] = 20;
+  j["runs"][0]["timing"]["histogram"] = bad;
+  try {
+    from_json(j, "r.json");
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("r.json: runs[0].timing.histogram: bins other than"));
+  }
+  bad = h;
+  bad["counts"].erase(0);
+  j["runs"][0]["timing"]["histogram"] = bad;
+  EXPECT_THROW(from_json(j, "r.json"), std::exception);
+  j["runs"][0]["timing"].erase("histogram");  // a report from before histograms
+  EXPECT_EQ(from_json(j, "r.json").runs[0].timing->histogram.total(), 0u);
 }
 
 TEST(Report, SchemaVersionIsCheckedOnRead) {
