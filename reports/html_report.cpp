@@ -1,6 +1,8 @@
 #include "reports/html_report.hpp"
 
 #include "reports/figure.hpp"
+#include "reports/run_table.hpp"
+#include "reports/timing_cdf.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -95,9 +97,7 @@ Figure time_figure(const std::vector<Curve>& curves, std::string title, std::str
   return f;
 }
 
-std::string cell(const Run& run, const char* key) { return format_metric(run, key, "–"); }
-
-std::string th(const char* key) { return "<th>" + html_escape(metric(key).header) + "</th>"; }
+std::string cell(const Run& run, std::string_view key) { return format_metric(run, key, "–"); }
 
 }  // namespace
 
@@ -130,11 +130,13 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
     for (const Run& run : r.runs) {
       if (reference_label(run) == ref) runs.push_back(&run);
     }
-    body << "<section><h2>" << html_escape(ref) << "</h2>\n<table><tr><th>run</th><th>status</th>" << th("settling_time_s")
-         << th("overshoot_pct") << th("rmse_m") << th("max_abs_error_m") << th("u_max_abs_v")
-         << "<th>p50 ns</th><th>p99.9 ns</th><th>budget</th></tr>\n";
+    const std::vector<std::string_view> columns = metric_columns(runs);
+    body << "<section><h2>" << html_escape(ref) << "</h2>\n<table><tr><th>run</th><th>status</th>";
+    for (std::string_view key : columns) body << "<th>" << html_escape(metric(key).header) << "</th>";
+    body << "<th>p50 ns</th><th>p99.9 ns</th><th>budget</th></tr>\n";
     std::vector<Curve> curves;
     double dwell = 0.0;
+    double step_start = 0.0, settle_max = 0.0;  // the step's instant and its slowest settling, s
     for (const Run* run : runs) {
       const bool stairs = run->metrics.count("stair_settling_time_mean_s") > 0;
       const std::string controller = id_parts(run->id)[0];
@@ -143,20 +145,25 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
         std::snprintf(p50, sizeof p50, "%.0f", run->timing->p50_ns);
         std::snprintf(p999, sizeof p999, "%.0f", run->timing->p999_ns);
       }
-      const std::string verdict = run->timing ? (run->timing->meets_budget ? "meets" : "misses") : "–";
-      body << "<tr class=\"" << html_escape(run->status) << "\"><td><span class=\"swatch\" style=\"background:"
-           << colour_of(controller) << "\"></span>" << html_escape(row_label(*run)) << "</td><td>" << html_escape(run->status)
-           << "</td><td>" << cell(*run, stairs ? "stair_settling_time_mean_s" : "settling_time_s")
-           << "</td><td>" << cell(*run, stairs ? "stair_overshoot_max_pct" : "overshoot_pct")
-           << "</td><td>" << cell(*run, "rmse_m") << "</td><td>" << cell(*run, "max_abs_error_m")
-           << "</td><td>" << cell(*run, "u_max_abs_v") << "</td><td>" << p50 << "</td><td>" << p999
-           << "</td><td class=\"" << verdict << "\">" << verdict << "</td></tr>\n";
+      const std::string verdict = budget_verdict(*run, "–");
+      // The run's gains as a hover on its name; the parameters section lists them too.
+      body << "<tr class=\"" << html_escape(run->status) << "\"><td title=\"" << html_escape(controller_params_text(*run))
+           << "\"><span class=\"swatch\" style=\"background:" << colour_of(controller) << "\"></span>"
+           << html_escape(row_label(*run)) << "</td><td>" << html_escape(run->status) << "</td>";
+      for (std::string_view key : columns) body << "<td>" << cell(*run, key) << "</td>";
+      body << "<td>" << p50 << "</td><td>" << p999 << "</td><td class=\"" << verdict << "\">" << verdict
+           << "</td></tr>\n";
       const fs::path csv = in.traces_dir / (file_stem(run->id) + ".csv");
       if (!fs::exists(csv)) continue;
       std::string title = row_label(*run);
       if (run->status != "ok") title += " (" + run->status + ")";
       curves.push_back({title, colour_of(controller), read_trace(csv, plot_stride(count_rows(csv)))});
       if (stairs && run->params.contains("reference")) dwell = run->params["reference"].value("dwell_s", 0.0);
+      const auto settle = run->metrics.find("settling_time_s");
+      if (settle != run->metrics.end() && std::isfinite(settle->second)) {
+        settle_max = std::max(settle_max, settle->second);
+        if (run->params.contains("reference")) step_start = run->params["reference"].value("start_s", 0.0);
+      }
     }
     body << "</table>\n";
     if (curves.empty()) {
@@ -174,18 +181,35 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       for (double& v : s.y) v = v != 0 ? std::abs(v) : std::nan("");  // log scale: zero is a gap
     }
     draw_svg(magnitude, fig / (stem + "_elog.svg"));
-    draw_svg(time_figure(curves, "control signal", "control u (V)", &TraceColumns::u, 1.0, false), fig / (stem + "_u.svg"));
-    body << "<figure><img src=\"fig/" << stem << "_y.svg\" alt=\"output of every controller over " << html_escape(ref)
-         << "\"></figure>\n<figure><img src=\"fig/" << stem << "_e.svg\" alt=\"tracking error\"></figure>\n"
-         << "<figure><img src=\"fig/" << stem << "_elog.svg\" alt=\"tracking error magnitude\"></figure>\n"
-         << "<figure><img src=\"fig/" << stem << "_u.svg\" alt=\"control signal\"></figure>\n";
+    auto figure_tag = [&](const std::string& file, const std::string& alt) {
+      body << "<figure><img src=\"fig/" << file << "\" alt=\"" << html_escape(alt) << "\"></figure>\n";
+    };
+    figure_tag(stem + "_y.svg", "output of every controller over " + ref);
+    if (settle_max > 0) {  // the transient, which the whole run's axis squeezes into a few pixels
+      Figure zoom = time_figure(curves, "the transient: three times the slowest settling", "position (µm)",
+                                &TraceColumns::y, 1e6, true);
+      zoom.x_range = {step_start * 1e3, (step_start + 3 * settle_max) * 1e3};
+      draw_svg(zoom, fig / (stem + "_transient.svg"));
+      figure_tag(stem + "_transient.svg", "zoom on the step's transient");
+    }
+    figure_tag(stem + "_e.svg", "tracking error");
+    figure_tag(stem + "_elog.svg", "tracking error magnitude");
     if (dwell > 0) {  // a zoom on the first stairs, as in Figure 5
       Figure zoom = time_figure(curves, "the first three stairs", "position (nm)", &TraceColumns::y, 1e9, true);
       zoom.x_range = {0.0, 3 * dwell * 1e3};
       draw_svg(zoom, fig / (stem + "_zoom.svg"));
-      body << "<figure><img src=\"fig/" << stem << "_zoom.svg\" alt=\"zoom on the first stairs\"></figure>\n";
+      figure_tag(stem + "_zoom.svg", "zoom on the first stairs");
     }
-    body << "</section>\n";
+    // The control signal, a panel per run: on one axis a megavolt band flattens every other.
+    body << "<div class=\"panels\">\n";
+    for (std::size_t k = 0; k < curves.size(); ++k) {
+      const std::string file = stem + "_u" + std::to_string(k) + ".svg";
+      Figure u = time_figure({curves[k]}, "control signal: " + curves[k].title, "control u (V)", &TraceColumns::u, 1.0, false);
+      u.key = false;
+      draw_svg(u, fig / file);
+      figure_tag(file, "control signal of " + curves[k].title);
+    }
+    body << "</div></section>\n";
   }
 
   // Figure 1: the open-loop hysteresis loop of each plant.
@@ -203,7 +227,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
          << ".svg\" alt=\"hysteresis loop\"></figure></section>\n";
   }
 
-  // Per-step timing: the CDF through the report's quantiles, per controller, with the budget.
+  // Per-step timing: the distribution of each controller's first timed run, with the budget.
   double budget = 0.0;
   std::vector<std::pair<std::string, const Run*>> timed;  // one run per controller: its first
   for (const Run& run : r.runs) {
@@ -215,31 +239,22 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
     budget = run.timing->budget_ns;
   }
   if (!timed.empty()) {
-    Figure f;
-    f.title = "per-step compute time (first run of each controller)";
-    f.xlabel = "time of one step() (ns)";
-    f.ylabel = "fraction of steps";
-    f.log_x = true;
-    f.y_range = {0.0, 1.02};
-    for (const auto& [controller, run] : timed) {
-      const Timing& t = *run->timing;
-      Series s{controller, colour_of(controller), Series::Style::points, 2.0, {}, {}};
-      const std::pair<double, double> points[] = {{t.min_ns, 0.0},   {t.p50_ns, 0.5},   {t.p90_ns, 0.9},
-                                                  {t.p99_ns, 0.99},  {t.p999_ns, 0.999}, {t.max_ns, 1.0}};
-      for (const auto& [ns, q] : points) {
-        s.x.push_back(std::max(ns, 1.0));
-        s.y.push_back(q);
-      }
-      f.series.push_back(std::move(s));
-    }
-    char label[64];
-    std::snprintf(label, sizeof label, "budget %.0f ns", budget);
-    if (std::isfinite(budget) && budget > 0) f.markers.push_back({budget, label, "#CC0000"});
-    draw_svg(f, fig / "timing_cdf.svg");
-    body << "<section><h2>Per-step compute time</h2><p>Cumulative distribution through min, p50, p90, p99, p99.9 and max "
-         << "of each controller's first run; the red line is the suite's budget.</p><figure><img src=\"fig/timing_cdf.svg\" "
-         << "alt=\"per-step timing\"></figure></section>\n";
+    draw_svg(timing_cdf(timed, colour_of, budget), fig / "timing_cdf.svg");
+    body << "<section><h2>Per-step compute time</h2><p>" << html_escape(timing_cdf_caption(timed, budget))
+         << "</p><figure><img src=\"fig/timing_cdf.svg\" alt=\"per-step timing\"></figure></section>\n";
   }
+
+  // The gains behind every row: each controller's parameters as its first run resolved them.
+  body << "<section><h2>Parameters</h2><table><tr><th>controller</th><th>parameters</th></tr>\n";
+  std::vector<std::string> listed;
+  for (const Run& run : r.runs) {
+    const std::string controller = id_parts(run.id)[0];
+    if (std::find(listed.begin(), listed.end(), controller) != listed.end()) continue;
+    listed.push_back(controller);
+    body << "<tr><td>" << html_escape(controller) << "</td><td style=\"text-align:left\">"
+         << html_escape(controller_params_text(run)) << "</td></tr>\n";
+  }
+  body << "</table></section>\n";
 
   body << "<section><h2>Context</h2><pre>" << html_escape(r.context.dump(2)) << "</pre><h2>Suite as run</h2><pre>"
        << html_escape(r.suite.dump(2)) << "</pre></section>\n";
@@ -251,6 +266,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
      << "td:first-child{text-align:left}tr.diverged,tr.error,tr.crashed,tr.timeout{background:#fde2e2}\n"
      << "td.misses{color:#b00}td.meets{color:#070}.swatch{display:inline-block;width:12px;height:12px;margin-right:6px}\n"
      << "figure{margin:0.5em 0}img{max-width:100%}pre{background:#f6f6f6;padding:1em;overflow:auto}\n"
+     << ".panels{display:grid;grid-template-columns:1fr 1fr;gap:0 1em}\n"
      << "</style></head><body>\n" << body.str()
      << "<script>\n// Reports, for a headless browser, whether every figure decoded.\nwindow.addEventListener('load', () => {\n"
      << "  const imgs = [...document.images];\n  const bad = imgs.filter(i => !i.complete || i.naturalWidth === 0).length;\n"

@@ -1,9 +1,11 @@
 #include "reports/summary.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
+
+#include "reports/run_table.hpp"
 
 namespace ctrlbench::report {
 namespace {
@@ -15,46 +17,72 @@ std::string timing_cell(const Run& run, double Timing::*field) {
   return buf;
 }
 
-const char* header(std::string_view key) { return metric(key).header; }
+// A row of cells, each padded to its column's width: the first left-aligned, the rest right.
+std::string row(const std::vector<std::string>& cells, const std::vector<std::size_t>& widths) {
+  std::string out = "  ";
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::size_t pad = widths[i] > cells[i].size() ? widths[i] - cells[i].size() : 0;
+    if (i == 0) {
+      out.append(cells[i]).append(pad, ' ');
+    } else {
+      out.append(pad + 1, ' ').append(cells[i]);
+    }
+  }
+  out.push_back('\n');
+  return out;
+}
 
 }  // namespace
 
 void write_summary(std::ostream& os, const Report& r) {
   std::vector<std::string> refs;
   for (const Run& run : r.runs) {
-    const std::string ref = reference_label(run);
-    bool seen = false;
-    for (const auto& x : refs) seen = seen || x == ref;
-    if (!seen) refs.push_back(ref);
+    if (std::find(refs.begin(), refs.end(), reference_label(run)) == refs.end()) refs.push_back(reference_label(run));
   }
-  char line[256];
   for (const std::string& ref : refs) {
-    os << "\n" << ref << "\n";
-    std::snprintf(line, sizeof line, "  %-28s %-8s %10s %10s %12s %12s %10s %8s %8s %7s\n", "run", "status",
-                  header("settling_time_s"), header("overshoot_pct"), header("rmse_m"), header("max_abs_error_m"),
-                  header("u_max_abs_v"), "p50 ns", "p99 ns", "budget");
-    os << line;
+    std::vector<const Run*> runs;
     for (const Run& run : r.runs) {
-      if (reference_label(run) != ref) continue;
-      const bool stairs = run.metrics.count("stair_settling_time_mean_s") > 0;
-      const std::string settle = format_metric(run, stairs ? "stair_settling_time_mean_s" : "settling_time_s");
-      const std::string overshoot = format_metric(run, stairs ? "stair_overshoot_max_pct" : "overshoot_pct");
-      const std::string budget = run.timing ? (run.timing->meets_budget ? "meets" : "misses") : "-";
-      std::snprintf(line, sizeof line, "  %-28s %-8s %10s %10s %12s %12s %10s %8s %8s %7s\n", row_label(run).c_str(),
-                    run.status.c_str(), settle.c_str(), overshoot.c_str(), format_metric(run, "rmse_m").c_str(),
-                    format_metric(run, "max_abs_error_m").c_str(), format_metric(run, "u_max_abs_v").c_str(),
-                    timing_cell(run, &Timing::p50_ns).c_str(), timing_cell(run, &Timing::p99_ns).c_str(),
-                    budget.c_str());
-      os << line;
-      if (run.status == "error") os << "      error: " << run.error << "\n";
+      if (reference_label(run) == ref) runs.push_back(&run);
+    }
+    const std::vector<std::string_view> columns = metric_columns(runs);
+    std::vector<std::string> header{"run", "status"};
+    for (std::string_view key : columns) header.push_back(metric(key).header);
+    for (const char* h : {"p50 ns", "p99.9 ns", "budget"}) header.push_back(h);
+    std::vector<std::vector<std::string>> rows;
+    for (const Run* run : runs) {
+      std::vector<std::string> cells{row_label(*run), run->status};
+      for (std::string_view key : columns) cells.push_back(format_metric(*run, key));
+      cells.push_back(timing_cell(*run, &Timing::p50_ns));
+      cells.push_back(timing_cell(*run, &Timing::p999_ns));
+      cells.push_back(budget_verdict(*run));
+      rows.push_back(std::move(cells));
+    }
+    std::vector<std::size_t> widths(header.size(), 0);
+    for (std::size_t i = 0; i < header.size(); ++i) {
+      widths[i] = std::max<std::size_t>(header[i].size(), i == 0 ? 28 : 8);
+      for (const auto& cells : rows) widths[i] = std::max(widths[i], cells[i].size());
+    }
+    os << "\n" << ref << "\n" << row(header, widths);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      os << row(rows[k], widths);
+      if (runs[k]->status == "error") os << "      error: " << runs[k]->error << "\n";
     }
   }
+  // Each controller's parameters once: the gains behind every row above.
+  std::vector<std::string> listed;
+  for (const Run& run : r.runs) {
+    const std::string label = id_parts(run.id)[0];
+    if (std::find(listed.begin(), listed.end(), label) != listed.end()) continue;
+    if (listed.empty()) os << "\nparameters\n";
+    listed.push_back(label);
+    os << "  " << label << ": " << controller_params_text(run) << "\n";
+  }
   if (!r.runs.empty() && r.runs.front().timing) {
-    const Timing& t = *r.runs.front().timing;
+    char line[256];
     std::snprintf(line, sizeof line,
                   "\nsettle: 1 %% band (staircases: mean over stairs); budget: p99.9 of step() within %.0f ns "
-                  "(suite budget)\n",
-                  t.budget_ns);
+                  "(suite budget), judged for runs that ended ok\n",
+                  r.runs.front().timing->budget_ns);
     os << line;
   }
 }

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// The run's summary on stdout, in the style of the paper's Tables 3 and 4: per reference, a
-/// row per run with settling, overshoot, RMSE, max error and p50/p99 step time, in ms, %, nm.
+/// row per run with the metrics that reference has (reports/run_table.hpp: settling,
+/// overshoot, errors, the control signal) and p50/p99.9 step time, in ms, %, nm, V; then each
+/// controller's parameters.
 
 #include <ostream>
 

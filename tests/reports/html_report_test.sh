@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The HTML report of the default suite, checked as data and in a real browser:
 #  - every figure the page shows exists, is SVG, and the per-reference figures have one curve
-#    per controller, each with real data;
+#    per controller, each with real data, and the control signal one panel per controller;
+#  - steps have a zoom on the transient, the timing CDF says how many steps lie beyond its axis;
 #  - headless Chromium loads the page: every image decodes, no console error, and the
 #    screenshot is not blank (skipped, exit 77, where Chromium is not installed);
 #  - a report with a diverged case renders, with that case marked.
@@ -18,8 +19,13 @@ import re, sys, pathlib
 page = pathlib.Path(sys.argv[1])
 html = (page / "index.html").read_text()
 figures = re.findall(r'<img src="([^"]+)"', html)
-assert len(figures) >= 11 * 4 + 2, f"only {len(figures)} figures"
 controllers = 4
+assert len(figures) >= 11 * (3 + controllers) + 2, f"only {len(figures)} figures"
+panels = [f for f in figures if re.search(r"_u\d+\.svg$", f)]
+assert len(panels) == 11 * controllers, f"{len(panels)} control-signal panels for 11 references"
+assert sum(f.endswith("_transient.svg") for f in figures) == 4, "a transient zoom per step reference"
+assert re.search(r"steps beyond it: tsm_smdo \d+ of \d+, tsm \d+ of", html), "timing caption"
+assert "<h2>Parameters</h2>" in html and "k0=" in html, "the parameters table"
 for f in figures:
     svg = (page / f).read_text()
     assert svg.lstrip().startswith("<?xml") and svg.rstrip().endswith("</svg>"), f"{f}: not an SVG document"
@@ -27,9 +33,11 @@ for f in figures:
     marks = list(re.finditer(r'<g id="gnuplot_plot_\d+[a-z]?" ><title>([^<]*)</title>', svg))
     plots = [(m.group(1), svg[m.end():marks[i + 1].start() if i + 1 < len(marks) else len(svg)])
              for i, m in enumerate(marks)]
-    if f.endswith(("_e.svg", "_elog.svg", "_u.svg")):
+    if f.endswith(("_e.svg", "_elog.svg")):
         assert len(plots) == controllers, f"{f}: {len(plots)} curves for {controllers} controllers"
-    if f.endswith(("_y.svg", "_zoom.svg")):
+    if f in panels:
+        assert len(plots) == 1, f"{f}: {len(plots)} curves in one controller's panel"
+    if f.endswith(("_y.svg", "_zoom.svg", "_transient.svg")):
         assert len(plots) == controllers + 1, f"{f}: {len(plots)} curves, expected the reference and {controllers}"
     for title, body in plots:
         points = len(re.findall(r"[ML]?\s*-?\d+(?:\.\d+)?,-?\d+(?:\.\d+)?", body))
@@ -80,5 +88,9 @@ JSON
 "$exe" run diverged.json -o diverged_report.json > /dev/null 2>&1
 "$exe" report diverged_report.json --out diverged_page > /dev/null 2>&1
 grep -q '<tr class="diverged">' diverged_page/index.html
+if grep '<tr class="diverged">' diverged_page/index.html | grep -q '>meets<'; then
+  echo "a diverged run shows that it meets its budget" >&2
+  exit 1
+fi
 grep -q 'tsm_smdo/li2014 (diverged)' diverged_page/fig/step_1um_y.svg
 echo "html report: ok"

@@ -1,0 +1,52 @@
+#include "reports/run_table.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+
+namespace ctrlbench::report {
+namespace {
+
+// The order of the columns, and the only metrics a table shows: the rest (integrals, where
+// the largest error fell) are in the JSON for who wants them.
+constexpr std::array<std::string_view, 13> kColumns{
+    "settling_time_s", "stair_settling_time_mean_s", "overshoot_pct", "stair_overshoot_max_pct",
+    "stairs_settled",  "rmse_m",                     "max_abs_error_m", "steady_state_error_m",
+    "u_max_abs_v",     "u_rms_v",                    "u_total_variation_v_per_s", "saturation_fraction",
+    "within_half_stair_fraction"};
+
+}  // namespace
+
+std::vector<std::string_view> metric_columns(const std::vector<const Run*>& runs) {
+  std::vector<std::string_view> out;
+  for (std::string_view key : kColumns) {
+    const bool carried = std::any_of(runs.begin(), runs.end(),
+                                     [&](const Run* r) { return r->metrics.count(std::string(key)) > 0; });
+    if (carried) out.push_back(key);
+  }
+  return out;
+}
+
+std::string budget_verdict(const Run& run, const char* none) {
+  if (!run.timing || run.status != "ok") return none;
+  return run.timing->meets_budget ? "meets" : "misses";
+}
+
+std::string controller_params_text(const Run& run) {
+  std::string out;
+  if (!run.params.is_object() || !run.params.contains("controller")) return out;
+  for (const auto& [name, value] : run.params.at("controller").items()) {
+    std::string text = value.dump();
+    if (value.is_string()) {
+      text = value.get<std::string>();
+    } else if (value.is_number()) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.6g", value.get<double>());
+      text = buf;
+    }
+    out += (out.empty() ? "" : ", ") + name + "=" + text;
+  }
+  return out;
+}
+
+}  // namespace ctrlbench::report
