@@ -1,7 +1,13 @@
 #include "plants/builtin_plants.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "plants/second_order_plant.hpp"
 
@@ -119,6 +125,32 @@ std::unique_ptr<SampledPlant> make_pea(const ParamValues& p) {
   return assemble(c, p);
 }
 
+// A preset whose every value says where it comes from: the default is set and the source is
+// appended to the parameter's description, so `ctrlbench list --params` shows both.
+struct SourcedValue {
+  const char* key;
+  nlohmann::json value;
+  const char* source;
+};
+
+void add_sourced_preset(PlantRegistry& registry, const std::string& base, const std::string& name,
+                        const std::string& description, const std::vector<SourcedValue>& values) {
+  PlantRegistry::Entry e = registry.get(base);
+  e.name = name;
+  e.description = description;
+  for (const SourcedValue& v : values) {
+    auto it = std::find_if(e.specs.begin(), e.specs.end(), [&](const ParamSpec& s) { return s.name == v.key; });
+    if (it == e.specs.end()) throw std::logic_error("preset " + name + ": no parameter " + v.key);
+    if (v.value.is_string()) {
+      it->default_choice = v.value.get<std::string>();
+    } else {
+      it->default_number = v.value.get<double>();
+    }
+    it->description += std::string(" [") + name + ": " + v.source + "]";
+  }
+  registry.add(std::move(e));
+}
+
 }  // namespace
 
 void register_builtin_plants(PlantRegistry& registry) {
@@ -134,6 +166,30 @@ void register_builtin_plants(PlantRegistry& registry) {
                       "Table 1 read literally: xi = 1.2315e4, wn = 1.2225e6 rad/s (stiff: poles "
                       "-49.6 and -3.0e10 1/s)",
                       {{"a1", 2 * table1::xi * table1::wn}, {"a0", table1::wn * table1::wn}});
+  // The realistic stage of docs/nanopositioner.md; every value from its sources table.
+  namespace np = nanopositioner;
+  add_sourced_preset(
+      registry, "pea_bouc_wen", "nanopositioner_100um",
+      "a 120 um piezo stage: 750 Hz resonance, zeta 0.01, -20..120 V amplifier (50 V/ms, 10 kHz), "
+      "1 nm capacitive sensor, 18 bit, one-sample delay; run at 50 us (docs/nanopositioner.md)",
+      {{"a1", 2 * np::zeta * np::omega, "2*zeta*omega, zeta = 0.01: published range 0.005-0.01 for such stages"},
+       {"a0", np::omega * np::omega, "omega^2, f1 = 750 Hz: published order (an industrial stage at 739 Hz)"},
+       {"k", np::k, "1.02 um/V, 120 um over the range: assumed"},
+       {"alpha", 0.25, "calibrated to the published loop widths (10 % full range, 3 % at 10 %), not identified"},
+       {"beta", 0.015, "calibrated to the published loop widths, not identified"},
+       {"gamma", 0.004, "calibrated to the published loop widths, not identified"},
+       {"d", np::k, "d = k: assumed"},
+       {"n", 1.0, "assumed (closed form)"},
+       {"u_min_v", -20.0, "published: PI amplifier convention, -20..120 V"},
+       {"u_max_v", 120.0, "published: PI amplifier convention, -20..120 V"},
+       {"slew_v_per_s", 5e4, "current-limited, 0.3 A into 6 uF = 50 V/ms: published rule, capacitance assumed"},
+       {"integrator", "exact", "the amplifier's lag exactly, h by its jump over u_a's monotone path (secant within a period): assumed"},
+       {"amplifier_bandwidth_hz", 1e4, "small-signal, first order: assumed (7.4 kHz published for one at 10 uF)"},
+       {"noise_std_m", 1e-9, "published: capacitive sensor about 1 nm RMS"},
+       {"quantum_m", np::range_m / (1 << 18), "18 bit over 120 um: assumed"},
+       {"delay_samples", 1.0, "one sample of computation: assumed"},
+       {"velocity", "filtered_difference", "position-only sensor: every controller gets the same estimate"},
+       {"velocity_filter_hz", np::velocity_filter_hz, "assumed; docs/nanopositioner.md"}});
 }
 
 }  // namespace ctrlbench

@@ -99,10 +99,11 @@ SecondOrderPlant::SecondOrderPlant(const SecondOrderPlantConfig& c) : cfg_(c) {
                       "\" is not allowed; expected one of auto|exact|odeint_dopri5|odeint_rosenbrock4");
   }
   exact_ = resolved_ == "exact";
-  if (exact_ && !ideal_amp) {
-    throw ConfigError("plant.integrator = \"exact\" needs an ideal amplifier, but "
-                      "amplifier_bandwidth_hz = " + format_value(c.amplifier_bandwidth_hz) +
-                      "; use auto, odeint_dopri5 or odeint_rosenbrock4");
+  amp_exact_ = exact_ && !ideal_amp;
+  if (amp_exact_ && bw_ && c.hysteresis->n != 1.0) {
+    throw ConfigError("plant.integrator = \"exact\" with amplifier_bandwidth_hz = " +
+                      format_value(c.amplifier_bandwidth_hz) + " needs Bouc-Wen n = 1 (n = " +
+                      format_value(c.hysteresis->n) + "); use auto, odeint_dopri5 or odeint_rosenbrock4");
   }
 }
 
@@ -121,6 +122,11 @@ void SecondOrderPlant::reset(double Ts) {
     const ZohDiscretization z = discretize_zoh(cfg_.a1, cfg_.a0, Ts);
     phi_ = z.phi;
     gamma_ = z.gamma;
+    if (amp_exact_) {
+      const double wa = 2 * std::numbers::pi * cfg_.amplifier_bandwidth_hz;
+      amp_map_ = exponential_input_map(cfg_.a1, cfg_.a0, wa, Ts);
+      amp_decay_ = std::exp(-wa * Ts);
+    }
     sine_map_ = d.sine != 0.0
                     ? Eigen::Matrix2d(d.sine * sine_input_map(cfg_.a1, cfg_.a0,
                                                               2 * std::numbers::pi * d.sine_hz, Ts))
@@ -164,16 +170,31 @@ void SecondOrderPlant::advance(double u) noexcept {
 }
 
 void SecondOrderPlant::advance_exact(double u) noexcept {
-  if (bw_) h_ = bw_->jump(h_, u - ua_);
-  ua_ = u;
-  const double w = cfg_.b * u - cfg_.h_gain * h_;
+  double w;  // the held part of ẍ's input over the period
+  Eigen::Vector2d amp = Eigen::Vector2d::Zero();
+  if (amp_exact_) {
+    // u_a(t) = u + (u_a0 − u)·e^(−ω_a·t); h on its secant in u_a: the input to ẍ is
+    // (b − c_h·s)·u_a(t) − c_h·(h0 − s·u_a0), a constant plus a decaying exponential.
+    const double ua0 = ua_, h0 = h_;
+    const double ua1 = u + (ua0 - u) * amp_decay_;
+    if (bw_) h_ = bw_->jump(h0, ua1 - ua0);
+    const double slope = ua1 != ua0 ? (h_ - h0) / (ua1 - ua0) : 0.0;
+    const double gain = cfg_.b - cfg_.h_gain * slope;
+    w = gain * u - cfg_.h_gain * (h0 - slope * ua0);
+    amp = amp_map_ * (gain * (ua0 - u));
+    ua_ = ua1;
+  } else {
+    if (bw_) h_ = bw_->jump(h_, u - ua_);
+    ua_ = u;
+    w = cfg_.b * u - cfg_.h_gain * h_;
+  }
   if (!disturbed_) {
-    x_ = phi_ * x_ + gamma_ * w;
+    x_ = phi_ * x_ + gamma_ * w + amp;
     ++k_;
     return;
   }
   const Disturbance& d = cfg_.disturbance;
-  Eigen::Vector2d next = phi_ * x_ + gamma_ * (w + d.constant + (k_ >= step_full_from_ ? d.step : 0.0));
+  Eigen::Vector2d next = phi_ * x_ + gamma_ * (w + d.constant + (k_ >= step_full_from_ ? d.step : 0.0)) + amp;
   if (k_ == step_partial_at_) next += step_partial_;
   if (d.sine != 0.0) {
     const double theta = 2 * std::numbers::pi * d.sine_hz * static_cast<double>(k_) * Ts_ + d.sine_phase;

@@ -8,7 +8,12 @@
 /// Integrators:
 ///  - "exact": Φ, Γ by matrix exponential once per run (zoh_discretization.hpp), hysteresis
 ///    by its rate-independent jump (bouc_wen.hpp); the disturbance is exact too (the step's
-///    partial period and the sine through the augmented exponential). Needs an ideal amplifier.
+///    partial period and the sine through the augmented exponential). With a first-order
+///    amplifier, u_a(t) = u + (u_a0 − u)·e^(−ω_a·t) over the period is exact too (its map Γ_e
+///    once per run), and so is h at the period's end: u_a moves monotonically, and Bouc-Wen
+///    with n = 1 is rate independent. Within the period h is taken on the secant
+///    h0 + s·(u_a − u_a0), s = (h1 − h0)/(u_a1 − u_a0), which keeps the loop linear there:
+///    the only approximation, of when inside the period h's change acts on x.
 ///  - "odeint_dopri5": adaptive Dormand-Prince on [x, ẋ, h, u_a] over each period.
 ///  - "odeint_rosenbrock4": adaptive Rosenbrock (stiff) on the same state, with its Jacobian.
 ///  - "auto": exact with an ideal amplifier; else Rosenbrock when the linear part is stiff
@@ -71,6 +76,9 @@ class SecondOrderPlant final : public Plant {
   Eigen::Matrix2d phi_;
   Eigen::Vector2d gamma_;
   Eigen::Matrix2d sine_map_;
+  Eigen::Vector2d amp_map_ = Eigen::Vector2d::Zero();  // Γ_e: x's response to e^(−ω_a·t)
+  double amp_decay_ = 0.0;                              // e^(−ω_a·Ts)
+  bool amp_exact_ = false;                              // exact with a first-order amplifier
   Eigen::Vector2d step_partial_;   // Γ over the part of the period after the step instant
   long long step_full_from_ = 0;  // first period with the step on from its start
   long long step_partial_at_ = -1;

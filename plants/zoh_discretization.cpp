@@ -50,6 +50,13 @@ ZohDiscretization discretize_zoh(double a1, double a0, double T) {
           unscale_input(e.topRightCorner<2, 1>(), a0)};
 }
 
+Eigen::Vector2d exponential_input_map(double a1, double a0, double rate, double T) {
+  Eigen::Matrix3d m = scaled_system<3>(a1, a0);
+  m(2, 2) = -rate;
+  const Eigen::Matrix3d e = (m * T).exp();
+  return unscale_input(e.topRightCorner<2, 1>(), a0);
+}
+
 Eigen::Matrix2d sine_input_map(double a1, double a0, double omega, double T) {
   // The input sin θ is the first state of the oscillator q̇ = [[0, ω], [−ω, 0]]·q.
   Eigen::Matrix4d m = scaled_system<4>(a1, a0);

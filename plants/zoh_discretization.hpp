@@ -16,6 +16,10 @@ struct ZohDiscretization {
 /// Φ and Γ of the companion form A = [[0, 1], [−a0, −a1]] over period T.
 ZohDiscretization discretize_zoh(double a1, double a0, double T);
 
+/// The contribution to x[k+1] of the input w(t) = e^(−rate·(t − t_k)) over one period: the
+/// upper-right column of the exponential of the system augmented with q̇ = −rate·q.
+Eigen::Vector2d exponential_input_map(double a1, double a0, double rate, double T);
+
 /// The map from the oscillator state q(t_k) = [sin θ_k, cos θ_k] of a sine input
 /// w(t) = sin(θ_k + ω·(t − t_k)) to its exact contribution to x[k+1]: the upper-right block of
 /// the exponential of the system augmented with the oscillator q̇ = [[0, ω], [−ω, 0]]·q.

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -28,6 +29,26 @@ TEST(HysteresisLoop, Li2014LoopIsTenToFifteenPercentWideAndCloses) {
   // The output stays below the linear part's k·U: hysteresis takes away, eq. (30).
   EXPECT_LT(loop.range_m, 1.7339e-6 * 10.0);
   EXPECT_LT(loop.closure_m, 1e-2 * loop.width_m);
+}
+
+TEST(HysteresisLoop, Nanopositioner100umLoopWidthsAreThePublishedOnes) {
+  // The sources table: about 10 % of the output range for a full-range sine, about 3 % at
+  // 10 % amplitude; alpha, beta, gamma were calibrated to give 10.5 % and 3 %. Full range is
+  // the amplifier's 140 V (−20 … 120 V), 10 % amplitude ±12 µm of the 120 µm stroke, 24 V
+  // peak-to-peak. The loop is driven 0 → U → 0, so the amplifier's limits are moved out of the
+  // way; the loop does not depend on where it lies (h follows u's increments only, and the
+  // linear part is linear). Slew limit, amplifier bandwidth, integrator as in the preset, at
+  // 1 Hz, where neither the amplifier nor the resonance moves the loop.
+  const Registries reg = builtin_registries();
+  for (const auto& [amplitude, lo, hi] : {std::tuple{140.0, 9.5, 11.5}, std::tuple{24.0, 2.5, 3.5}}) {
+    auto plant = reg.plants.create("nanopositioner_100um", {{"noise_std_m", 0.0}, {"quantum_m", 0.0},
+                                                            {"u_min_v", -200.0}, {"u_max_v", 200.0}});
+    const HysteresisLoop loop = measure_hysteresis_loop(*plant, amplitude, 1.0, 2e-4, 1, 30);
+    EXPECT_GT(loop.width_pct, lo) << amplitude << " V";
+    EXPECT_LT(loop.width_pct, hi) << amplitude << " V";
+    EXPECT_LT(loop.range_m, 1.02e-6 * amplitude);  // hysteresis takes away, eq. (30)
+    EXPECT_LT(loop.closure_m, 1e-2 * loop.width_m);
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The exact discretisation against Boost.Odeint: two independent methods, one answer.
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -80,9 +81,18 @@ TEST(Integrators, AutoPicksRosenbrockForTheStiffPlantWithAmplifier) {
   EXPECT_EQ(q->plant().integrator(), "exact");
 }
 
-TEST(Integrators, ExactWithAnAmplifierIsAConfigurationError) {
-  EXPECT_THROW(testing::plants().create("li2014", {{"amplifier_bandwidth_hz", 1e4}, {"integrator", "exact"}}),
-               ConfigError);
+TEST(Integrators, ExactWithAnAmplifierNeedsTheClosedFormOfBoucWen) {
+  // Exact with a first-order amplifier takes h's jump over u_a's monotone path in a period,
+  // the n = 1 closed form; another n is an error naming it (the comparison with Odeint is in
+  // plant_config_test.cpp, on the nanopositioner).
+  auto p = testing::make_plant("li2014", {{"amplifier_bandwidth_hz", 1e4}, {"integrator", "exact"}}, 1e-6);
+  EXPECT_EQ(p->plant().integrator(), "exact");
+  try {
+    testing::plants().create("li2014", {{"amplifier_bandwidth_hz", 1e4}, {"integrator", "exact"}, {"n", 2.0}});
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("n = 1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
