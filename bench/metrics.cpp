@@ -1,7 +1,12 @@
 #include "bench/metrics.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
+#include <numbers>
+
+#include <Eigen/Dense>
 
 #include "reports/metric_table.hpp"
 
@@ -16,13 +21,87 @@ MetricsConfig metrics_config(const Reference& reference, double dt_s, long long 
   c.rows = rows;
   c.step = reference.step_shape();
   c.staircase = reference.staircase_shape();
+  c.scan = reference.scan_shape();
+  c.hold = reference.hold_shape();
+  c.frf = reference.frf_shape();
+  c.window_start_s = reference.evaluation_start();
   return c;
 }
 
 MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : c_(config) {
-  if (c_.step) step_ = {c_.step->y1, c_.step->y1 - c_.step->y0, c_.step->t_step};
-  tail_from_ = c_.rows - std::max<long long>(1, c_.rows / 10);
+  if (c_.step) {
+    step_.target = c_.step->y1;
+    step_.height = c_.step->y1 - c_.step->y0;
+    step_.start = c_.step->t_step;
+    step_.band_abs = c_.step->band_m;
+  }
+  // The window's first row by count, not by comparing times: k·dt against a start of 0.03 s
+  // would fall on either side of it with rounding.
+  skip_ = c_.window_start_s > 0 && c_.dt_s > 0
+              ? std::min(c_.rows, static_cast<long long>(std::ceil(c_.window_start_s / c_.dt_s - 1e-9)))
+              : 0;
+  const long long in_window = c_.rows - skip_;
+  tail_from_ = in_window - std::max<long long>(1, in_window / 10);
   next_stair_at_ = -std::numeric_limits<double>::infinity();
+  if (c_.frf) frf_.assign(c_.frf->segments.size(), FrfSums{});
+  if (c_.scan && c_.scan->half_period > 0) {
+    inv_half_ = 1.0 / c_.scan->half_period;
+    scan_end_ = static_cast<double>(c_.rows) * c_.dt_s;  // a ramp counts when it ends inside the run
+  }
+}
+
+// The sine fit's sums for y and r over each segment's measured periods, the phase counted
+// from the segment's start (where r's sine starts at phase 0).
+void MetricsAccumulator::add_frf(double t, double r, double y) noexcept {
+  const auto& segs = c_.frf->segments;
+  while (frf_at_ < segs.size() && t >= segs[frf_at_].t_end) ++frf_at_;
+  if (frf_at_ == segs.size() || t < segs[frf_at_].t_measure) return;
+  const FrfSegment& seg = segs[frf_at_];
+  const double th = 2.0 * std::numbers::pi * seg.f_hz * (t - seg.t_begin);
+  const double c = std::cos(th), s = std::sin(th);
+  FrfSums& a = frf_[frf_at_];
+  a.cc += c * c;
+  a.ss += s * s;
+  a.cs += c * s;
+  a.c += c;
+  a.s += s;
+  a.n += 1;
+  a.yc += y * c;
+  a.ys += y * s;
+  a.y += y;
+  a.rc += r * c;
+  a.rs += r * s;
+  a.r += r;
+}
+
+std::vector<FrequencyPoint> MetricsAccumulator::frequency_response() const {
+  std::vector<FrequencyPoint> out;
+  if (!c_.frf) return out;
+  for (std::size_t i = 0; i < frf_.size(); ++i) {
+    const FrfSums& a = frf_[i];
+    if (a.n < 3) continue;  // not reached (a diverged or shortened run)
+    // x ≈ A·cos θ + B·sin θ + C by least squares; the phasor of A·cos θ + B·sin θ is A − jB.
+    Eigen::Matrix3d normal;
+    normal << a.cc, a.cs, a.c, a.cs, a.ss, a.s, a.c, a.s, a.n;
+    const auto lu = normal.partialPivLu();
+    const Eigen::Vector3d fy = lu.solve(Eigen::Vector3d(a.yc, a.ys, a.y));
+    const Eigen::Vector3d fr = lu.solve(Eigen::Vector3d(a.rc, a.rs, a.r));
+    const std::complex<double> g = std::complex<double>(fy(0), -fy(1)) / std::complex<double>(fr(0), -fr(1));
+    out.push_back({c_.frf->segments[i].f_hz, std::abs(g), std::arg(g)});
+  }
+  return out;
+}
+
+void MetricsAccumulator::add_scan(double t, double e) noexcept {
+  const double x = (t - c_.scan->t_first) * inv_half_;  // ramps since the first turnaround
+  if (x < 0) return;
+  const double ramp = std::floor(x);
+  const double frac = x - ramp;
+  if (frac < 0.1 || frac > 0.9) return;  // the turnarounds: 10 % at each end of a ramp
+  if (c_.scan->t_first + (ramp + 1) * c_.scan->half_period > scan_end_ * (1 + 1e-12)) return;  // cut by the end
+  ++scan_n_;
+  scan_e2_ += e * e;
+  scan_max_ = std::max(scan_max_, std::abs(e));
 }
 
 // Settling is the last time |y − target| left the band, measured from the transient's start;
@@ -41,9 +120,14 @@ void MetricsAccumulator::Settling::add(double t, double y, double band) noexcept
   }
   peak = std::max(peak, (y - target) * dir);
   if (!inside(y, band)) last_out = t;
+  if (band_abs > 0 && std::abs(y - target) > band_abs) last_out_abs = t;
 }
 
 void MetricsAccumulator::add(double t, double r, double y, double u, bool saturated) noexcept {
+  if (skip_ > 0) {  // before the window: moving to the operating point
+    --skip_;
+    return;
+  }
   const double e = y - r;
   const double a = std::abs(e);
   if (n_ == 0) {
@@ -70,7 +154,18 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
   t_last_ = t;
   y_last_ = y;
 
-  if (c_.step && t >= c_.step->t_step) step_.add(t, y, c_.settling_band);
+  if (c_.step && t >= c_.step->t_step) {
+    step_.add(t, y, c_.settling_band);
+    if (step_.t90) post_rise_max_ = std::max(post_rise_max_, a);
+  }
+  if (c_.scan) add_scan(t, e);
+  if (c_.frf) add_frf(t, r, y);
+  if (c_.hold && t >= c_.hold->t_start) {
+    hold_min_ = hold_n_ ? std::min(hold_min_, e) : e;
+    hold_max_ = hold_n_ ? std::max(hold_max_, e) : e;
+    hold_e2_ += e * e;
+    ++hold_n_;
+  }
   if (c_.staircase) {
     const StaircaseShape& s = *c_.staircase;
     if (t >= next_stair_at_ && stair_ < s.count - 1) {  // a new stair: checked without a division
@@ -119,6 +214,11 @@ Metrics MetricsAccumulator::finish() const {
     m["settling_time_s"] = settled ? std::max(0.0, s.last_out + dt - s.start) : kNaN;
     m["overshoot_pct"] = s.height != 0 ? 100.0 * s.peak / std::abs(s.height) : 0.0;
     m["rise_time_s"] = s.t10 && s.t90 ? s.t90_at - s.t10_at : kNaN;
+    if (s.band_abs > 0) {
+      const bool in_band = std::abs(y_last_ - s.target) <= s.band_abs;
+      m["settling_time_band_s"] = in_band ? std::max(0.0, s.last_out_abs + dt - s.start) : kNaN;
+    }
+    m["post_rise_max_abs_error_m"] = s.t90 ? post_rise_max_ : kNaN;
     m["steady_state_error_m"] = in_window_tail_ ? tail_sum_ / static_cast<double>(in_window_tail_) : 0.0;
   }
   if (c_.staircase) {
@@ -133,6 +233,33 @@ Metrics MetricsAccumulator::finish() const {
     m["stair_overshoot_max_pct"] = 100.0 * last.stair_overshoot_max_;
     m["within_half_stair_fraction"] = static_cast<double>(within_half_stair_) / n;
     m["steady_state_error_m"] = in_window_tail_ ? tail_sum_ / static_cast<double>(in_window_tail_) : 0.0;
+  }
+  if (c_.scan) {
+    m["scan_rmse_m"] = scan_n_ ? std::sqrt(scan_e2_ / static_cast<double>(scan_n_)) : kNaN;
+    m["scan_max_abs_error_m"] = scan_n_ ? scan_max_ : kNaN;
+  }
+  if (c_.hold) {
+    m["hold_noise_rms_m"] = hold_n_ ? std::sqrt(hold_e2_ / static_cast<double>(hold_n_)) : kNaN;
+    m["hold_noise_pp_m"] = hold_n_ ? hold_max_ - hold_min_ : kNaN;
+  }
+  if (c_.frf) {
+    // −3 dB: the first frequency whose gain falls below 1/√2, interpolated on log f between
+    // it and the point before; NaN when the grid never falls that low or starts below.
+    const std::vector<FrequencyPoint> frf = frequency_response();
+    constexpr double kMinus3dB = -3.0103;  // 20·log10(1/√2)
+    double peak = -std::numeric_limits<double>::infinity();
+    for (const FrequencyPoint& p : frf) peak = std::max(peak, 20.0 * std::log10(p.gain));
+    std::size_t below = 0;
+    while (below < frf.size() && 20.0 * std::log10(frf[below].gain) >= kMinus3dB) ++below;
+    double bandwidth = kNaN;
+    if (below > 0 && below < frf.size()) {
+      const double db0 = 20.0 * std::log10(frf[below - 1].gain);
+      const double db1 = 20.0 * std::log10(frf[below].gain);
+      const double w = (db0 - kMinus3dB) / (db0 - db1);
+      bandwidth = frf[below - 1].f_hz * std::pow(frf[below].f_hz / frf[below - 1].f_hz, w);
+    }
+    m["bandwidth_hz"] = bandwidth;
+    m["peak_gain_db"] = frf.empty() ? kNaN : peak;
   }
   // Every metric written is one the table describes (unit, direction, tolerance, format):
   // a new metric without an entry fails here, in every test that runs it, not silently in compare.

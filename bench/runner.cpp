@@ -77,6 +77,7 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     run.steps = trace.steps;
     run.status = trace.diverged ? "diverged" : "ok";
     run.diverged_at_s = trace.diverged_at_s;
+    run.cause = trace.cause;
     run.metrics = metrics.finish();
 
     if (!opt.traces_dir.empty()) {

@@ -23,7 +23,8 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
   require_in("sim.divergence_bound_m", c.divergence_bound_m, Range::positive(), "m");
 
   plant.reset(c.dt_s, c.seed);
-  controller.reset(plant.nominal(), c.dt_s);
+  const NominalModel model = plant.nominal();
+  controller.reset(model, c.dt_s);
 
   Trace tr;
   tr.decimation = c.decimation;
@@ -51,8 +52,16 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
       until_input = input_stride - 1;
     }
     const double u = controller.step(x);
+    if (!std::isfinite(u)) {  // before the actuator, which would pass a NaN to the plant
+      tr.diverged = true;
+      tr.diverged_at_s = t;
+      tr.cause = "controller output not finite";
+      break;
+    }
     const double applied = plant.apply(u);
-    if (metrics) metrics->add(t, ref.r, y_true, applied, plant.saturated());
+    // At a limit: the controller's own clamp (u on the limit) or the actuator's cut.
+    const bool at_limit = u <= model.u_min || u >= model.u_max || plant.saturated();
+    if (metrics) metrics->add(t, ref.r, y_true, applied, at_limit);
     if (until_record == 0) {
       until_record = c.decimation;
       tr.t.push_back(t);
@@ -71,6 +80,7 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
     if (!(std::abs(y_true) <= c.divergence_bound_m)) {
       tr.diverged = true;
       tr.diverged_at_s = t + c.dt_s;
+      tr.cause = std::isfinite(y_true) ? "|y| beyond divergence_bound_m" : "plant state not finite";
       ++k;
       break;
     }

@@ -25,6 +25,7 @@ struct Trace {
   int decimation = 1;         ///< one recorded row every `decimation` periods
   bool diverged = false;      ///< the state left the finite range or the bound
   double diverged_at_s = 0.0;
+  std::string cause;          ///< why it diverged: "controller output not finite", ...
 
   std::size_t size() const noexcept { return t.size(); }
   /// Columns t_s, r_m, y_m, e_m, u_v, then the probes; full precision. Rows [begin, end).

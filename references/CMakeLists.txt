@@ -1,1 +1,1 @@
-target_sources(ctrlbench_framework PRIVATE builtin_references.cpp waveforms.cpp)
+target_sources(ctrlbench_framework PRIVATE approach.cpp builtin_references.cpp waveforms.cpp)

@@ -3,6 +3,7 @@
 /// The reference interface: r, ṙ, r̈ at time t, analytic (no numerical differentiation).
 
 #include <optional>
+#include <vector>
 
 namespace ctrlbench {
 
@@ -11,6 +12,32 @@ struct StepShape {
   double t_step = 0.0;  ///< s
   double y0 = 0.0;      ///< m
   double y1 = 0.0;      ///< m
+  double band_m = 0.0;  ///< absolute settling band, m (0: none; settling_time_band_s)
+};
+
+/// A raster scan: straight ramps between turnarounds, the first turnaround at `t_first`, one
+/// every `half_period`. Scan metrics take the central 80 % of each whole ramp.
+struct ScanShape {
+  double t_first = 0.0;      ///< s
+  double half_period = 0.0;  ///< s
+};
+
+/// One frequency of a stepped sine: the sine starts at `t_begin`, is measured over
+/// [t_measure, t_end) (whole periods, after the settle).
+struct FrfSegment {
+  double f_hz = 0.0;
+  double t_begin = 0.0, t_measure = 0.0, t_end = 0.0;  ///< s
+};
+
+/// A stepped-sine sweep about `offset`: closed-loop frequency-response metrics apply.
+struct FrfShape {
+  double offset = 0.0;  ///< m
+  std::vector<FrfSegment> segments;
+};
+
+/// A hold at a fixed position from `t_start` on: positioning-noise metrics apply.
+struct HoldShape {
+  double t_start = 0.0;  ///< s
 };
 
 /// Equal stairs of `height`, each held for `dwell`, the first at t = 0.
@@ -37,6 +64,15 @@ class Reference {
   virtual std::optional<StepShape> step_shape() const { return std::nullopt; }
   /// Set for staircases: per-stair metrics apply.
   virtual std::optional<StaircaseShape> staircase_shape() const { return std::nullopt; }
+  /// Set for triangle scans: scan metrics apply.
+  virtual std::optional<ScanShape> scan_shape() const { return std::nullopt; }
+  /// Set for holds: positioning-noise metrics apply.
+  virtual std::optional<HoldShape> hold_shape() const { return std::nullopt; }
+  /// Set for stepped sines: frequency-response metrics apply.
+  virtual std::optional<FrfShape> frf_shape() const { return std::nullopt; }
+  /// Metrics are taken from this time on (s); what comes before (moving to an operating
+  /// point) is not part of the test.
+  virtual double evaluation_start() const noexcept { return 0.0; }
 };
 
 }  // namespace ctrlbench

@@ -11,25 +11,33 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }
 
-StepReference::StepReference(double amplitude, double start, double smoothing, double duration)
-    : amplitude_(amplitude), start_(start), smoothing_(smoothing), duration_(duration) {
+StepReference::StepReference(double amplitude, double start, double smoothing, double duration, double offset,
+                             double band)
+    : amplitude_(amplitude), start_(start), smoothing_(smoothing), duration_(duration), offset_(offset), band_(band) {
   require_in("step.amplitude_m", amplitude, Range::any(), "m");
+  require_in("step.offset_m", offset, Range::any(), "m");
+  require_in("step.settle_band_m", band, Range::non_negative(), "m");
   require_in("step.start_s", start, Range::non_negative(), "s");
   require_in("step.smoothing_s", smoothing, Range::non_negative(), "s");
   require_in("step.duration_s", duration, Range::positive(), "s");
 }
 
 RefPoint StepReference::at(double t) const noexcept {
-  if (t < start_) return {};
+  if (t < start_) return {offset_, 0.0, 0.0};
   const double tau = smoothing_ > 0 ? (t - start_) / smoothing_ : 1.0;
-  if (tau >= 1.0) return {amplitude_, 0.0, 0.0};
+  if (tau >= 1.0) return {offset_ + amplitude_, 0.0, 0.0};
   // Minimum-jerk rise 10τ³ − 15τ⁴ + 6τ⁵: ṙ and r̈ vanish at both ends.
   const double t2 = tau * tau;
   const double t3 = t2 * tau;
   const double a = amplitude_;
   const double s = smoothing_;
-  return {a * t3 * (10.0 - 15.0 * tau + 6.0 * t2), a / s * 30.0 * t2 * (1.0 - 2.0 * tau + t2),
+  return {offset_ + a * t3 * (10.0 - 15.0 * tau + 6.0 * t2), a / s * 30.0 * t2 * (1.0 - 2.0 * tau + t2),
           a / (s * s) * 60.0 * tau * (1.0 - 3.0 * tau + 2.0 * t2)};
+}
+
+HoldReference::HoldReference(double level, double duration) : level_(level), duration_(duration) {
+  require_in("hold.level_m", level, Range::any(), "m");
+  require_in("hold.duration_s", duration, Range::positive(), "s");
 }
 
 SineReference::SineReference(double peak_to_peak, double frequency, double offset, double phase,
@@ -80,6 +88,46 @@ RefPoint TriangleReference::at(double t) const noexcept {
   if (p < 0.25) return {offset_ + 2.0 * pp_ * p, slope, 0.0};
   if (p < 0.75) return {offset_ + pp_ - 2.0 * pp_ * p, -slope, 0.0};
   return {offset_ - 2.0 * pp_ + 2.0 * pp_ * p, slope, 0.0};
+}
+
+SteppedSineReference::SteppedSineReference(double peak_to_peak, double offset, double f_min, double f_max,
+                                           int points, double settle_periods, double settle_min_s,
+                                           int measure_periods)
+    : half_(peak_to_peak / 2) {
+  require_in("stepped_sine.peak_to_peak_m", peak_to_peak, Range::positive(), "m");
+  require_in("stepped_sine.offset_m", offset, Range::any(), "m");
+  require_in("stepped_sine.f_min_hz", f_min, Range::positive(), "Hz");
+  require_in("stepped_sine.f_max_hz", f_max, Range::at_least(f_min), "Hz");
+  require_in("stepped_sine.points", points, Range::closed(1, 1000));
+  require_in("stepped_sine.settle_periods", settle_periods, Range::non_negative());
+  require_in("stepped_sine.settle_min_s", settle_min_s, Range::non_negative(), "s");
+  require_in("stepped_sine.measure_periods", measure_periods, Range::closed(1, 1e6));
+  shape_.offset = offset;
+  double t = 0.0;
+  for (int i = 0; i < points; ++i) {
+    const double f = points == 1 ? f_min : f_min * std::pow(f_max / f_min, static_cast<double>(i) / (points - 1));
+    const double settle = std::ceil(std::max(settle_periods, settle_min_s * f) - 1e-9);
+    FrfSegment seg;
+    seg.f_hz = f;
+    seg.t_begin = t;
+    seg.t_measure = t + settle / f;
+    seg.t_end = seg.t_measure + measure_periods / f;
+    shape_.segments.push_back(seg);
+    t = seg.t_end;
+  }
+}
+
+RefPoint SteppedSineReference::at(double t) const noexcept {
+  // The segment under way: the last that begins at or before t (the final one holds on).
+  const auto& segs = shape_.segments;
+  auto it = std::upper_bound(segs.begin(), segs.end(), t, [](double x, const FrfSegment& s) { return x < s.t_begin; });
+  if (it == segs.begin()) return {shape_.offset, 0.0, 0.0};
+  const FrfSegment& s = *(it - 1);
+  if (t >= s.t_end) return {shape_.offset, 0.0, 0.0};
+  const double w = kTwoPi * s.f_hz;
+  const double th = w * (t - s.t_begin);
+  const double sn = std::sin(th);
+  return {shape_.offset + half_ * sn, half_ * w * std::cos(th), -half_ * w * w * sn};
 }
 
 ChirpReference::ChirpReference(double peak_to_peak, double f0, double f1, double offset,

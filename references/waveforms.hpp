@@ -6,17 +6,32 @@
 
 namespace ctrlbench {
 
-/// Step of `amplitude` at `start`; with `smoothing` > 0 a minimum-jerk (quintic) rise over that
-/// time, so ṙ and r̈ stay finite.
+/// Step of `amplitude` at `start` from `offset`; with `smoothing` > 0 a minimum-jerk (quintic)
+/// rise over that time, so ṙ and r̈ stay finite. `band` > 0 adds settling into ±band (m).
 class StepReference final : public Reference {
  public:
-  StepReference(double amplitude, double start, double smoothing, double duration);
+  StepReference(double amplitude, double start, double smoothing, double duration, double offset = 0.0,
+                double band = 0.0);
   RefPoint at(double t) const noexcept override;
   double duration() const noexcept override { return duration_; }
-  std::optional<StepShape> step_shape() const override { return StepShape{start_, 0.0, amplitude_}; }
+  std::optional<StepShape> step_shape() const override {
+    return StepShape{start_, offset_, offset_ + amplitude_, band_};
+  }
 
  private:
-  double amplitude_, start_, smoothing_, duration_;
+  double amplitude_, start_, smoothing_, duration_, offset_, band_;
+};
+
+/// A constant position held for `duration`: what positioning noise is measured on.
+class HoldReference final : public Reference {
+ public:
+  HoldReference(double level, double duration);
+  RefPoint at(double) const noexcept override { return {level_, 0.0, 0.0}; }
+  double duration() const noexcept override { return duration_; }
+  std::optional<HoldShape> hold_shape() const override { return HoldShape{0.0}; }
+
+ private:
+  double level_, duration_;
 };
 
 /// offset + (peak_to_peak/2)·sin(2π·f·t + phase), for `periods` periods.
@@ -51,9 +66,28 @@ class TriangleReference final : public Reference {
   TriangleReference(double peak_to_peak, double frequency, double offset, double periods);
   RefPoint at(double t) const noexcept override;
   double duration() const noexcept override { return periods_ / f_; }
+  /// The first turnaround (the peak) a quarter period in, then one every half period.
+  std::optional<ScanShape> scan_shape() const override { return ScanShape{0.25 / f_, 0.5 / f_}; }
 
  private:
   double pp_, f_, offset_, periods_;
+};
+
+/// Stepped sine for a frequency response: `points` frequencies log-spaced from f_min to
+/// f_max, each a sine of `peak_to_peak` about `offset` that starts at phase 0 and lasts whole
+/// periods: ceil(max(settle_periods, settle_min_s·f)) to settle, then `measure_periods` to
+/// measure. r is continuous (every segment begins and ends at the offset); ṙ jumps.
+class SteppedSineReference final : public Reference {
+ public:
+  SteppedSineReference(double peak_to_peak, double offset, double f_min, double f_max, int points,
+                       double settle_periods, double settle_min_s, int measure_periods);
+  RefPoint at(double t) const noexcept override;
+  double duration() const noexcept override { return shape_.segments.back().t_end; }
+  std::optional<FrfShape> frf_shape() const override { return shape_; }
+
+ private:
+  double half_;
+  FrfShape shape_;
 };
 
 /// Linear chirp: offset + (peak_to_peak/2)·sin(2π·(f0·t + (f1 − f0)·t²/(2·T))) over T.

@@ -101,6 +101,7 @@ nlohmann::json to_json(const Run& run) {
                       {"sim", {{"steps", run.steps}, {"wall_s", run.wall_s}}}};
   if (!run.error.empty()) j["error"] = run.error;
   if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
+  if (!run.cause.empty()) j["cause"] = run.cause;
   if (run.timing) j["timing"] = to_json(*run.timing);
   return j;
 }
@@ -122,6 +123,7 @@ Run run_from_json(const nlohmann::json& rj) {
   run.steps = rj.at("sim").at("steps").get<long long>();
   run.wall_s = rj.at("sim").at("wall_s").get<double>();
   run.diverged_at_s = rj.value("diverged_at_s", 0.0);
+  run.cause = rj.value("cause", std::string());
   return run;
 }
 

@@ -56,6 +56,7 @@ struct Run {
   long long steps = 0;
   double wall_s = 0;
   double diverged_at_s = 0;
+  std::string cause;       ///< for status diverged: why ("controller output not finite", ...)
 };
 
 struct Report {

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -71,6 +72,50 @@ TEST(Simulate, ADivergingRunIsAResultNotAnError) {
   EXPECT_TRUE(tr.diverged);
   EXPECT_LT(tr.steps, 1000);
   EXPECT_GT(tr.diverged_at_s, 0.0);
+}
+
+// Returns 1 V, then NaN from step `bad_from` on.
+class NanAfter final : public Controller {
+ public:
+  explicit NanAfter(int bad_from) : bad_from_(bad_from) {}
+  void reset(const NominalModel&, double) override { k_ = 0; }
+  double step(const Sample&) noexcept override { return k_++ < bad_from_ ? 1.0 : std::nan(""); }
+
+ private:
+  int bad_from_, k_ = 0;
+};
+
+TEST(Simulate, ANonFiniteControllerOutputIsDivergenceWithItsCause) {
+  const Registries reg = builtin_registries();
+  // With amplifier limits the actuator would not let the NaN through to the plant's state:
+  // the loop has to see it itself.
+  auto plant = reg.plants.create("li2014", {{"u_min_v", -10.0}, {"u_max_v", 10.0}});
+  NanAfter controller(40);
+  const StepReference ref(1e-6, 0.0, 0.0, 1e-3);
+  SimConfig sim;
+  sim.dt_s = 1e-6;
+  const Trace tr = simulate(*plant, controller, ref, sim);
+  EXPECT_TRUE(tr.diverged);
+  EXPECT_EQ(tr.cause, "controller output not finite");
+  EXPECT_EQ(tr.steps, 40);
+  EXPECT_DOUBLE_EQ(tr.diverged_at_s, 40e-6);
+  EXPECT_TRUE(std::isfinite(plant->plant().position()));
+}
+
+TEST(Simulate, SaturationCountsTheCommandAtALimitNotOnlyTheActuatorsCut) {
+  // A command exactly on the limit (a controller that clamps itself) is saturated though the
+  // actuator passes it unchanged; one inside is not; one beyond is cut.
+  const Registries reg = builtin_registries();
+  for (const auto& [volts, want] : {std::pair{5.0, 1.0}, std::pair{4.9, 0.0}, std::pair{6.0, 1.0}, std::pair{-2.0, 1.0}}) {
+    auto plant = reg.plants.create("li2014", {{"u_min_v", -2.0}, {"u_max_v", 5.0}});
+    auto input = constant_input(volts);
+    const StepReference ref(0.0, 0.0, 0.0, 1e-4);
+    SimConfig sim;
+    sim.dt_s = 1e-6;
+    MetricsAccumulator acc(metrics_config(ref, sim.dt_s, step_count(sim, ref)));
+    simulate(*plant, *input, ref, sim, &acc);
+    EXPECT_EQ(acc.finish().at("saturation_fraction"), want) << volts << " V";
+  }
 }
 
 TEST(Simulate, BadConfigurationFailsBeforeTheLoop) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "references/builtin_references.hpp"
+#include "references/approach.hpp"
 #include "references/waveforms.hpp"
 
 namespace ctrlbench {
@@ -67,6 +68,41 @@ TEST(References, StaircaseStepsOnceADwell) {
   EXPECT_DOUBLE_EQ(st.at(5.0).r, 1e-6);  // holds the last stair
   EXPECT_DOUBLE_EQ(st.duration(), 1.0);
   EXPECT_EQ(st.at(0.5).rdot, 0.0);
+}
+
+TEST(References, ApproachReachesTheOperatingPointSmoothlyThenRunsTheReference) {
+  // A 1 µm step from 50 µm, reached from rest over 20 ms, held 10 ms: r(0) = 0 with ṙ = r̈ = 0,
+  // minimum jerk up to 50 µm, the step at 30 ms + start, shapes and metrics shifted with it.
+  auto ref = refs().create("step", {{"amplitude_m", 1e-6}, {"offset_m", 50e-6}, {"start_s", 2e-3},
+                                    {"duration_s", 0.01}, {"approach_s", 0.02}, {"settle_s", 0.01}});
+  EXPECT_EQ(ref->at(0.0).r, 0.0);
+  EXPECT_EQ(ref->at(0.0).rdot, 0.0);
+  EXPECT_NEAR(ref->at(0.01).r, 25e-6, 1e-15);  // half way at half time (10τ³ − 15τ⁴ + 6τ⁵ at ½)
+  for (double t : {0.003, 0.011, 0.017}) expect_derivatives(*ref, t, 1e-7, 1e-5);
+  EXPECT_EQ(ref->at(0.025).r, 50e-6);
+  EXPECT_EQ(ref->at(0.031).r, 50e-6);   // the step's own offset before its start
+  EXPECT_EQ(ref->at(0.0321).r, 51e-6);
+  EXPECT_DOUBLE_EQ(ref->duration(), 0.04);
+  EXPECT_DOUBLE_EQ(ref->evaluation_start(), 0.03);
+  const StepShape s = *ref->step_shape();
+  EXPECT_DOUBLE_EQ(s.t_step, 0.032);
+  EXPECT_EQ(s.y0, 50e-6);
+  EXPECT_EQ(s.y1, 51e-6);
+  // A triangle's turnarounds and a hold's start move with it.
+  auto tri = refs().create("triangle", {{"peak_to_peak_m", 80e-6}, {"frequency_hz", 10.0}, {"offset_m", 50e-6},
+                                        {"approach_s", 0.02}});
+  EXPECT_DOUBLE_EQ(tri->scan_shape()->t_first, 0.02 + 0.025);
+  EXPECT_NEAR(tri->at(0.045).r, 90e-6, 1e-15);
+  auto hold = refs().create("hold", {{"level_m", 50e-6}, {"approach_s", 0.02}, {"settle_s", 0.005}});
+  EXPECT_DOUBLE_EQ(hold->hold_shape()->t_start, 0.025);
+  EXPECT_EQ(hold->at(0.03).r, 50e-6);
+  // Without approach_s or settle_s a reference is what it was.
+  EXPECT_EQ(refs().create("step_1um", nullptr)->evaluation_start(), 0.0);
+  EXPECT_EQ(refs().create("step_1um", nullptr)->at(0.0).r, 1e-6);
+}
+
+TEST(References, AStaircaseCannotBeApproached) {
+  EXPECT_THROW(ApproachedReference(std::make_unique<StaircaseReference>(1e-8, 0.01, 3), 0.01, 0.0), ConfigError);
 }
 
 TEST(References, PaperPresets) {
