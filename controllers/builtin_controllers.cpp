@@ -1,5 +1,6 @@
 #include "controllers/builtin_controllers.hpp"
 
+#include "controllers/adrc.hpp"
 #include "controllers/bl_smc.hpp"
 #include "controllers/pid.hpp"
 #include "controllers/tsm_smdo.hpp"
@@ -75,10 +76,27 @@ void register_builtin_controllers(ControllerRegistry& registry) {
                  ParamSpec::number("derivative_filter_hz", pid.derivative_filter_hz, "Hz", Range::positive(),
                                    "cut-off of the derivative's first-order filter"),
                  ParamSpec::boolean("feedforward", pid.feedforward,
-                                    "add the nominal model's inverse (r'' + a1 r' + a0 r)/b")},
+                                    "add the nominal model's inverse (r'' + a1 r' + a0 r)/b"),
+                 ParamSpec::boolean("anti_windup", pid.anti_windup,
+                                    "freeze the integral while the output is at a limit and e pushes it further")},
                 [](const ParamValues& p) {
                   return std::make_unique<Pid>(PidParams{p.number("kp"), p.number("ki"), p.number("kd"),
-                                                         p.number("derivative_filter_hz"), p.flag("feedforward")});
+                                                         p.number("derivative_filter_hz"), p.flag("feedforward"),
+                                                         p.flag("anti_windup")});
+                }});
+
+  const AdrcParams adrc;
+  registry.add({"adrc", "linear ADRC: extended state observer + PD on the estimates (Gao 2003)",
+                {ParamSpec::number("wc", adrc.wc, "rad/s", Range::positive(),
+                                   "controller bandwidth omega_c: closed-loop double pole at -wc"),
+                 ParamSpec::number("wo", adrc.wo, "rad/s", Range::positive(),
+                                   "observer bandwidth omega_o: ESO triple pole at -wo (sampled: exp(-wo*Ts))"),
+                 ParamSpec::number("b0", adrc.b0, "m/(V s^2)", Range::non_negative(),
+                                   "input gain of ydd = f + b0*u (0: the nominal model's b)"),
+                 ParamSpec::boolean("feedforward", adrc.feedforward, "r' and r'' in the PD law")},
+                [](const ParamValues& p) {
+                  return std::make_unique<Adrc>(
+                      AdrcParams{p.number("wc"), p.number("wo"), p.number("b0"), p.flag("feedforward")});
                 }});
 }
 

@@ -43,7 +43,7 @@ double Pid::step(const Sample& x) noexcept {
   const double i_next = i_ + ki_ts_ * e;
   const double u_free = p_.kp * e + i_next + d_ + ff;
   // Conditional integration: integrate unless that drives a saturated output further.
-  const bool winding = (u_free > u_max_ && e > 0) || (u_free < u_min_ && e < 0);
+  const bool winding = p_.anti_windup && ((u_free > u_max_ && e > 0) || (u_free < u_min_ && e < 0));
   if (!winding) i_ = i_next;
   return std::clamp(p_.kp * e + i_ + d_ + ff, u_min_, u_max_);
 }

@@ -6,7 +6,8 @@
 ///    backward Euler: D[k] = (Tf·D[k−1] + Kd·(e[k] − e[k−1]))/(Tf + Ts), with e[−1] = e[0]
 ///    (no derivative kick at the first sample);
 ///  - anti-windup by conditional integration: the integral is frozen while the output is at
-///    an actuator limit of the nominal model and e pushes it further;
+///    an actuator limit of the nominal model and e pushes it further (`anti_windup`, on by
+///    default);
 ///  - optional feedforward, the nominal model's inverse u_ff = (r̈ + a1·ṙ + a0·r)/b.
 /// Discrete transfer function without limits: C(z) = Kp + Ki·Ts/(1 − z⁻¹)
 /// + Kd·(1 − z⁻¹)/((Tf + Ts) − Tf·z⁻¹).
@@ -27,6 +28,7 @@ struct PidParams {
   double kd = 6.4955e4;          ///< V·s/m, (3ω − a1)/b
   double derivative_filter_hz = 1e6;
   bool feedforward = false;
+  bool anti_windup = true;       ///< false: the integral always integrates (to show windup)
 };
 
 class Pid final : public Controller {

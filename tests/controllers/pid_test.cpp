@@ -55,6 +55,25 @@ TEST(Pid, AntiWindupFreezesTheIntegralAtTheLimit) {
   EXPECT_LT(pid.step({1.0, 0.0, 0.0, -0.5, 0, 0}), 1.0);
 }
 
+TEST(Pid, AntiWindupKeepsASaturatingStepFromOvershooting) {
+  // A 4 µm step on li2014's linear part with the amplifier cut to 0..3 V (2.3 V hold the
+  // step): the default PID asks for kilovolts and sits at 3 V for most of the rise.
+  // Integrating all the while, the integral holds far more than the 2.3 V the end needs once
+  // y arrives, and the output overshoots until it has unwound; frozen at the limit, it does not.
+  nlohmann::json plant = testing::nominal_li2014();
+  plant["u_min_v"] = 0.0;
+  plant["u_max_v"] = 3.0;
+  // The slow pole (−100 1/s) under 3 V takes ≈ 15 ms to reach 4 µm: a 50 ms run.
+  const nlohmann::json step = {{"duration_s", 0.05}};
+  const auto with = testing::run_loop("pid", nullptr, "linear2", plant, "step_4um", step, 1e-7, 0.0, 10);
+  const auto without = testing::run_loop("pid", {{"anti_windup", false}}, "linear2", plant, "step_4um", step,
+                                         1e-7, 0.0, 10);
+  EXPECT_GT(with.metrics.at("saturation_fraction"), 0.02);
+  EXPECT_GT(without.metrics.at("overshoot_pct"), 10.0);
+  EXPECT_LT(with.metrics.at("overshoot_pct"), 0.2 * without.metrics.at("overshoot_pct"));
+  EXPECT_LT(with.metrics.at("settling_time_s"), 0.03);  // settles at the plant's saturated pace
+}
+
 TEST(Pid, FeedforwardAloneInvertsAnExactModel) {
   // Kp = Ki = Kd = 0: u = (r̈ + a1·ṙ + a0·r)/b makes the nominal plant follow r up to the ZOH.
   const auto run = testing::run_loop("pid", {{"kp", 0.0}, {"ki", 0.0}, {"kd", 0.0}, {"feedforward", true}},

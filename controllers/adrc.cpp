@@ -1,0 +1,57 @@
+#include "controllers/adrc.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/params.hpp"
+
+namespace ctrlbench {
+
+Adrc::Adrc(const AdrcParams& p) : p_(p) {
+  require_in("adrc.wc", p.wc, Range::positive(), "rad/s");
+  require_in("adrc.wo", p.wo, Range::positive(), "rad/s");
+  require_in("adrc.b0", p.b0, Range::non_negative(), "m/(V s^2)");
+}
+
+void Adrc::reset(const NominalModel& m, double Ts) {
+  require_in("adrc.Ts", Ts, Range::positive(), "s");
+  b0_ = p_.b0 > 0 ? p_.b0 : m.b;
+  require_in("adrc.b0 (or the model's b)", b0_, Range::positive(), "m/(V s^2)");
+  T_ = Ts;
+  b0_inv_ = 1.0 / b0_;
+  kp_ = p_.wc * p_.wc;
+  kd_ = 2.0 * p_.wc;
+  const double beta = std::exp(-p_.wo * Ts);
+  const double one_m = 1.0 - beta;
+  l1_ = 1.0 - beta * beta * beta;
+  l2_ = 1.5 * one_m * one_m * (1.0 + beta) / Ts;
+  l3_ = one_m * one_m * one_m / (Ts * Ts);
+  u_min_ = m.u_min;
+  u_max_ = m.u_max;
+  z1_ = z2_ = z3_ = u_prev_ = 0.0;
+  first_ = true;
+}
+
+double Adrc::step(const Sample& x) noexcept {
+  if (first_) {  // start the observer on the first reading, at rest: no estimate transient from y(0)
+    z1_ = x.y;
+    first_ = false;
+  } else {
+    // Predict over the last period under the held u, then correct by the new reading.
+    const double g = b0_ * u_prev_;
+    const double p1 = z1_ + T_ * z2_ + 0.5 * T_ * T_ * (z3_ + g);
+    const double p2 = z2_ + T_ * (z3_ + g);
+    const double p3 = z3_;
+    const double innovation = x.y - p1;
+    z1_ = p1 + l1_ * innovation;
+    z2_ = p2 + l2_ * innovation;
+    z3_ = p3 + l3_ * innovation;
+  }
+  const double ff = p_.feedforward ? 1.0 : 0.0;
+  const double u0 = kp_ * (x.r - z1_) + kd_ * (ff * x.rdot - z2_) + ff * x.rddot;
+  const double u = std::clamp((u0 - z3_) * b0_inv_, u_min_, u_max_);
+  u_prev_ = u;
+  return u;
+}
+
+}  // namespace ctrlbench

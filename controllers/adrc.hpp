@@ -1,0 +1,59 @@
+#pragma once
+/// @file
+/// Linear active disturbance rejection control (Gao, "Scaling and bandwidth-parameterization
+/// based controller tuning", ACC 2003): the plant is taken as ÿ = f + b0·u, with everything
+/// else (stiffness, damping, hysteresis, load) lumped into the total disturbance f, which an
+/// extended state observer (ESO) estimates beside y and ẏ; a PD on the estimates then
+/// cancels it:
+///   u = (ωc²·(r − z1) + 2ωc·(ṙ − z2) + r̈ − z3)/b0,
+/// so that ÿ ≈ r̈ + 2ωc·(ṙ − ẏ) + ωc²·(r − y): a double pole at −ωc. Gains by Gao's bandwidth
+/// parametrisation: the controller's ωc, the observer's ωo, and b0.
+///
+/// The ESO is discrete, the current-estimator form of Miklosovic, Radke & Gao (2006): the
+/// model x = [y, ẏ, f] discretised exactly under the held u (Φ = [[1, T, T²/2], [0, 1, T],
+/// [0, 0, 1]], Γ = b0·[T²/2, T, 0]), predicted one period and corrected by the new y,
+///   x̄ = Φ·z + Γ·u_prev,   z = x̄ + L·(y − x̄1),
+/// with L = [1 − β³, 3(1 − β)²(1 + β)/(2T), (1 − β)³/T²], β = e^(−ωo·T): every eigenvalue of
+/// the estimation error's map (I − L·H)·Φ is β, the sampled image of a triple pole at −ωo.
+/// The observer is fed the u the controller returns after its own clamp at the nominal
+/// model's limits, so the estimate of f does not wind up when the output saturates.
+/// `feedforward = false` drops ṙ and r̈ from the law (the PD acts on −z2 and the error only).
+
+#include <numbers>
+
+#include "controllers/controller.hpp"
+
+namespace ctrlbench {
+
+struct AdrcParams {
+  double wc = 2 * std::numbers::pi * 100;  ///< ωc, rad/s: closed-loop double pole
+  double wo = 2 * std::numbers::pi * 1000; ///< ωo, rad/s: observer triple pole
+  double b0 = 0.0;  ///< m/(V·s²); 0: the nominal model's b
+  bool feedforward = true;
+};
+
+class Adrc final : public Controller {
+ public:
+  explicit Adrc(const AdrcParams& p);
+  void reset(const NominalModel& model, double Ts) override;
+  double step(const Sample& s) noexcept override;
+  std::vector<std::string> probe_names() const override { return {"z1", "z2", "f_hat"}; }
+  void probes(std::span<double> out) const noexcept override {
+    out[0] = z1_;
+    out[1] = z2_;
+    out[2] = z3_;
+  }
+  /// The observer's gains L (for tests).
+  double l1() const noexcept { return l1_; }
+  double l2() const noexcept { return l2_; }
+  double l3() const noexcept { return l3_; }
+
+ private:
+  AdrcParams p_;
+  double T_ = 0, b0_ = 0, b0_inv_ = 0, kp_ = 0, kd_ = 0, u_min_ = 0, u_max_ = 0;
+  double l1_ = 0, l2_ = 0, l3_ = 0;
+  double z1_ = 0, z2_ = 0, z3_ = 0, u_prev_ = 0;
+  bool first_ = true;
+};
+
+}  // namespace ctrlbench
