@@ -19,15 +19,16 @@
 /// model's limits, so the estimate of f does not wind up when the output saturates.
 /// `feedforward = false` drops ṙ and r̈ from the law (the PD acts on −z2 and the error only).
 
-#include <numbers>
-
 #include "controllers/controller.hpp"
 
 namespace ctrlbench {
 
+/// Defaults for li2014, to the time scale the other baselines are tuned to (a 1 µm step
+/// settled to 1 % in ≈ 0.18 ms): the double pole's 1 % settling is 6.638/ωc, so
+/// ωc = 3.7e4 rad/s, and ωo = 10·ωc, Gao's rule of thumb (3–10).
 struct AdrcParams {
-  double wc = 2 * std::numbers::pi * 100;  ///< ωc, rad/s: closed-loop double pole
-  double wo = 2 * std::numbers::pi * 1000; ///< ωo, rad/s: observer triple pole
+  double wc = 3.7e4;  ///< ωc, rad/s: closed-loop double pole
+  double wo = 3.7e5;  ///< ωo, rad/s: observer triple pole
   double b0 = 0.0;  ///< m/(V·s²); 0: the nominal model's b
   bool feedforward = true;
 };
