@@ -1,6 +1,9 @@
 # suites/*.json compiled in as string literals (one source of truth: the files).
 file(GLOB _suite_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/suites/*.json)
 list(SORT _suite_files)
+# An edited suite file re-runs the configure step that embeds it (the glob alone notices only
+# added or removed files).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_suite_files})
 set(CTRLBENCH_SUITE_TEXTS "")
 foreach(_f IN LISTS _suite_files)
   file(READ ${_f} _text)

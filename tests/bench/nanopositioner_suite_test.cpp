@@ -2,6 +2,7 @@
 // and every voltage the amplifier applies is inside its −20 … 120 V, with each controller's
 // hand-derived gains, on every seed.
 #include <algorithm>
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -35,6 +36,11 @@ TEST(NanopositionerSuite, EveryCaseIsOkWithEveryAppliedVoltageInsideTheAmplifier
     const auto [lo, hi] = std::minmax_element(tr.u.begin(), tr.u.end());
     EXPECT_GE(*lo, -20.0) << c.id;
     EXPECT_LE(*hi, 120.0) << c.id;
+    // And the stage stays within its travel of the reference: a loop that oscillates from
+    // limit to limit (a gain set for li2014, say) is ok and inside the voltages, but not this.
+    double worst = 0;
+    for (std::size_t i = 0; i < tr.size(); ++i) worst = std::max(worst, std::abs(tr.y[i] - tr.r[i]));
+    EXPECT_LT(worst, 120e-6) << c.id;
   }
 }
 
