@@ -9,20 +9,25 @@ namespace {
 
 // The order of the columns, and the only metrics a table shows: the rest (integrals, where
 // the largest error fell) are in the JSON for who wants them.
-constexpr std::array<std::string_view, 13> kColumns{
-    "settling_time_s", "stair_settling_time_mean_s", "overshoot_pct", "stair_overshoot_max_pct",
-    "stairs_settled",  "rmse_m",                     "max_abs_error_m", "steady_state_error_m",
-    "u_max_abs_v",     "u_rms_v",                    "u_total_variation_v_per_s", "saturation_fraction",
+constexpr std::array<std::string_view, 21> kColumns{
+    "settling_time_s", "settling_time_band_s", "stair_settling_time_mean_s", "overshoot_pct",
+    "stair_overshoot_max_pct", "stairs_settled", "rmse_m", "max_abs_error_m", "post_rise_max_abs_error_m",
+    "scan_rmse_m", "scan_max_abs_error_m", "hold_noise_rms_m", "hold_noise_pp_m", "bandwidth_hz", "peak_gain_db",
+    "steady_state_error_m", "u_max_abs_v", "u_rms_v", "u_total_variation_v_per_s", "saturation_fraction",
     "within_half_stair_fraction"};
 
 }  // namespace
 
 std::vector<std::string_view> metric_columns(const std::vector<const Run*>& runs) {
+  auto carried = [&](std::string_view key) {
+    return std::any_of(runs.begin(), runs.end(), [&](const Run* r) { return r->metrics.count(std::string(key)) > 0; });
+  };
   std::vector<std::string_view> out;
   for (std::string_view key : kColumns) {
-    const bool carried = std::any_of(runs.begin(), runs.end(),
-                                     [&](const Run* r) { return r->metrics.count(std::string(key)) > 0; });
-    if (carried) out.push_back(key);
+    // A step's largest error is the step itself: where the error after its rise is known, the
+    // table shows that instead.
+    if (key == "max_abs_error_m" && carried("post_rise_max_abs_error_m")) continue;
+    if (carried(key)) out.push_back(key);
   }
   return out;
 }

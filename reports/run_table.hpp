@@ -14,7 +14,8 @@ namespace ctrlbench::report {
 /// The metric columns for `runs` (one reference's): a fixed order (settling, overshoot,
 /// errors, steady state, the control signal's size, chattering and saturation, then the
 /// scenario metrics), each column only where a run of them carries the metric, so a step
-/// table shows settling and a staircase its stairs, and no table a column of dashes.
+/// table shows settling and a staircase its stairs, and no table a column of dashes. Where the
+/// runs carry a step's error after its rise, it replaces max |e| (the step's own height).
 std::vector<std::string_view> metric_columns(const std::vector<const Run*>& runs);
 
 /// "meets" or "misses" for a run that ended ok and was timed; `none` otherwise. A diverged

@@ -32,6 +32,10 @@ TEST(RunTable, ColumnsAreThoseTheRunsCarryInTheTableOrder) {
   const report::Run other = run("b/p/step", {{"overshoot_pct", 3.0}, {"rmse_m", 2e-9}});
   EXPECT_THAT(metric_columns({&step, &other}),
               ElementsAre("settling_time_s", "overshoot_pct", "rmse_m", "u_rms_v"));  // iae: JSON only
+  const report::Run step_from_rest = run("a/p/step", {{"max_abs_error_m", 1e-6}, {"post_rise_max_abs_error_m", 2e-8},
+                                                     {"scan_rmse_m", 1e-8}, {"hold_noise_rms_m", 1e-9}});
+  EXPECT_THAT(metric_columns({&step_from_rest}),
+              ElementsAre("post_rise_max_abs_error_m", "scan_rmse_m", "hold_noise_rms_m"));
   const report::Run sine = run("a/p/sine", {{"rmse_m", 1e-9}, {"u_max_abs_v", 4.0}});
   EXPECT_THAT(metric_columns({&sine}), ElementsAre("rmse_m", "u_max_abs_v"));
 }
