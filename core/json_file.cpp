@@ -99,6 +99,12 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
     const std::string what = e.what();
     const auto at = what.find("parse error");
     throw ConfigError(source + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at)));
+  } catch (const nlohmann::json::exception& e) {
+    // Not every refusal of the parser is a parse_error: a number beyond double's range
+    // (1e400) is out_of_range 406. The message without nlohmann's "[json.exception...] ".
+    const std::string what = e.what();
+    const auto at = what.find("] ");
+    throw ConfigError(source + ": malformed JSON: " + (at == std::string::npos ? what : what.substr(at + 2)));
   }
 }
 

@@ -58,6 +58,14 @@ TEST(JsonFile, SizeIsCappedAndMalformedInputNamesLineAndColumn) {
   EXPECT_THAT(error_of("\"\xff\""), HasSubstr("malformed JSON"));  // invalid UTF-8 in a string
 }
 
+TEST(JsonFile, ANumberBeyondDoublesRangeIsAnErrorNamingTheFile) {
+  // Found by tests/fuzz/report_fuzzer: nlohmann refuses 1e407 with out_of_range, not a
+  // parse_error, and it escaped as an internal error (exit 3) instead of exit 2.
+  EXPECT_THAT(error_of(R"({"runs": [{"metrics": {"rmse_m": 1.414e407}}]})"),
+              HasSubstr("in.json: malformed JSON: number overflow parsing '1.414e407'"));
+  EXPECT_THAT(error_of("[-1e400]"), HasSubstr("in.json: malformed JSON: number overflow parsing '-1e400'"));
+}
+
 TEST(JsonFile, OnlyRegularFilesAreRead) {
   const fs::path dir = fs::temp_directory_path() / ("ctrlbench_json_" + std::to_string(::getpid()));
   fs::create_directories(dir);
