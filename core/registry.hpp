@@ -46,7 +46,9 @@ class Registry {
                   const nlohmann::json& defaults) {
     const Entry& b = get(base);
     Entry e{std::move(name), std::move(description), b.specs, b.factory, b.origin};
-    for (const auto& [key, value] : defaults.items()) {
+    for (const auto& [key_binding, value] : defaults.items()) {
+      // A named copy for the lambda: clang 14 cannot capture a structured binding.
+      const std::string& key = key_binding;
       auto it = std::find_if(e.specs.begin(), e.specs.end(),
                              [&](const ParamSpec& s) { return s.name == key; });
       if (it == e.specs.end()) throw std::logic_error("preset " + e.name + ": no parameter " + key);
