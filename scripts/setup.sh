@@ -4,6 +4,8 @@
 #   scripts/setup.sh --test-tools  also the tools some tests drive: Chromium (the HTML page's
 #                                  browser test), slurm-wlm and munge (a real local Slurm),
 #                                  GNU parallel; without them those tests are skipped, loudly
+#   scripts/setup.sh --fuzz-tools  also clang 14 and its libFuzzer runtime (scripts/fuzz.sh),
+#                                  required like the build packages
 # As root it runs apt-get; otherwise it prints the exact install line: missing build packages
 # stop it (exit 1), missing test tools only warn.
 # Idempotent: with everything present it only says so.
@@ -20,9 +22,13 @@ if [ "${CTRLBENCH_WITH_TOOLS:-0}" = 1 ]; then
   packages+=(libbenchmark-tools)
 fi
 test_tools=()
-if [ "${1:-}" = --test-tools ]; then
-  test_tools=(chromium slurm-wlm munge parallel)
-fi
+for option in "$@"; do
+  case $option in
+    --test-tools) test_tools=(chromium slurm-wlm munge parallel) ;;
+    --fuzz-tools) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "setup: unknown option $option (expected --test-tools or --fuzz-tools)" >&2; exit 2 ;;
+  esac
+done
 
 missing_of() {
   local p
