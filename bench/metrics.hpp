@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench/trace.hpp"
+#include "core/frequency_point.hpp"
 #include "references/reference.hpp"
 
 namespace ctrlbench {
@@ -37,12 +38,6 @@ MetricsConfig metrics_config(const Reference& reference, double dt_s, long long 
 /// One point of a closed-loop frequency response: y over r at one frequency, each fitted by
 /// least squares with a·cos θ + b·sin θ + c over the measured periods (the single-frequency
 /// DFT made exact for a sampled window that is not a whole number of samples a period).
-struct FrequencyPoint {
-  double f_hz = 0.0;
-  double gain = 0.0;       ///< |Y/R|
-  double phase_rad = 0.0;  ///< arg(Y/R)
-};
-
 class MetricsAccumulator {
  public:
   explicit MetricsAccumulator(const MetricsConfig& config);

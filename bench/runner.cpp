@@ -79,6 +79,7 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     run.diverged_at_s = trace.diverged_at_s;
     run.cause = trace.cause;
     run.metrics = metrics.finish();
+    run.frequency_response = metrics.frequency_response();
 
     if (!opt.traces_dir.empty()) {
       const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (report::file_stem(c.id) + ".csv");

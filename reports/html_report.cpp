@@ -99,6 +99,43 @@ Figure time_figure(const std::vector<Curve>& curves, std::string title, std::str
 
 std::string cell(const Run& run, std::string_view key) { return format_metric(run, key, "–"); }
 
+// The closed-loop frequency response of a stepped-sine reference as a Bode plot (gain in dB,
+// phase in degrees, against log f), a curve per controller from its first run.
+template <class ColourOf>
+void write_bode(const std::vector<const Run*>& runs, ColourOf& colour_of, const fs::path& fig, const std::string& stem,
+                std::ostream& body) {
+  Figure gain, phase;
+  gain.title = "closed-loop frequency response y/r: gain";
+  gain.ylabel = "gain (dB)";
+  phase.title = "closed-loop frequency response y/r: phase";
+  phase.ylabel = "phase (degrees)";
+  std::vector<std::string> drawn;
+  for (const Run* run : runs) {
+    const std::string controller = id_parts(run->id)[0];
+    if (run->frequency_response.empty() || std::find(drawn.begin(), drawn.end(), controller) != drawn.end()) continue;
+    drawn.push_back(controller);
+    Series g{controller, colour_of(controller), Series::Style::line, 1.5, {}, {}};
+    Series p = g;
+    for (const FrequencyPoint& point : run->frequency_response) {
+      g.x.push_back(point.f_hz);
+      g.y.push_back(20.0 * std::log10(point.gain));
+      p.x.push_back(point.f_hz);
+      p.y.push_back(point.phase_rad * 180.0 / std::acos(-1.0));
+    }
+    gain.series.push_back(std::move(g));
+    phase.series.push_back(std::move(p));
+  }
+  if (drawn.empty()) return;
+  for (Figure* f : {&gain, &phase}) {
+    f->xlabel = "frequency (Hz)";
+    f->log_x = true;
+  }
+  draw_svg(gain, fig / (stem + "_bode_gain.svg"));
+  draw_svg(phase, fig / (stem + "_bode_phase.svg"));
+  body << "<figure><img src=\"fig/" << stem << "_bode_gain.svg\" alt=\"Bode plot, gain\"></figure>\n"
+       << "<figure><img src=\"fig/" << stem << "_bode_phase.svg\" alt=\"Bode plot, phase\"></figure>\n";
+}
+
 }  // namespace
 
 // Odd, so that a signal alternating every sample (a sampled sliding mode's u) shows as the
@@ -166,6 +203,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       }
     }
     body << "</table>\n";
+    write_bode(runs, colour_of, fig, file_stem(ref), body);
     if (curves.empty()) {
       body << "<p>No traces for this reference.</p></section>\n";
       continue;

@@ -103,6 +103,15 @@ nlohmann::json to_json(const Run& run) {
   if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
   if (!run.cause.empty()) j["cause"] = run.cause;
   if (run.timing) j["timing"] = to_json(*run.timing);
+  if (!run.frequency_response.empty()) {
+    nlohmann::json f_hz = nlohmann::json::array(), gain = nlohmann::json::array(), phase = nlohmann::json::array();
+    for (const FrequencyPoint& p : run.frequency_response) {
+      f_hz.push_back(number(p.f_hz));
+      gain.push_back(number(p.gain));
+      phase.push_back(number(p.phase_rad));
+    }
+    j["frequency_response"] = {{"f_hz", f_hz}, {"gain", gain}, {"phase_rad", phase}};
+  }
   return j;
 }
 
@@ -120,6 +129,15 @@ Run run_from_json(const nlohmann::json& rj) {
   run.integrator = rj.value("integrator", std::string());
   for (const auto& [k, v] : rj.at("metrics").items()) run.metrics[k] = number(v);
   if (rj.contains("timing")) run.timing = timing_from_json(rj.at("timing"));
+  if (rj.contains("frequency_response")) {
+    const nlohmann::json& fr = rj.at("frequency_response");
+    const nlohmann::json &f = fr.at("f_hz"), &gain = fr.at("gain"), &phase = fr.at("phase_rad");
+    if (!f.is_array() || !gain.is_array() || !phase.is_array() || gain.size() != f.size() ||
+        phase.size() != f.size()) {
+      throw std::runtime_error("frequency_response: f_hz, gain and phase_rad are not lists of one length");
+    }
+    for (std::size_t i = 0; i < f.size(); ++i) run.frequency_response.push_back({number(f[i]), number(gain[i]), number(phase[i])});
+  }
   run.steps = rj.at("sim").at("steps").get<long long>();
   run.wall_s = rj.at("sim").at("wall_s").get<double>();
   run.diverged_at_s = rj.value("diverged_at_s", 0.0);

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/frequency_point.hpp"
 #include "core/step_histogram.hpp"
 #include "reports/metric_table.hpp"
 
@@ -53,6 +54,7 @@ struct Run {
   std::string integrator;  ///< the plant's, resolved
   std::map<std::string, double> metrics;  ///< absent: does not apply; NaN (null): no value
   std::optional<Timing> timing;
+  std::vector<FrequencyPoint> frequency_response;  ///< of a stepped-sine reference; else empty
   long long steps = 0;
   double wall_s = 0;
   double diverged_at_s = 0;

@@ -36,6 +36,7 @@ Report sample() {
   a.metrics = {{"rmse_m", 6.3e-8}, {"settling_time_s", std::nan("")}};
   a.timing = Timing{20000, 10, 20, 30, 40, 50, 60, 25, 23, 2000, true, 4e6, 20, 10, 3, 70, {18.0, 22.0}, "node1", {}};
   for (double ns : {0.0, 10.0, 20.0, 20.0, 3e9}) a.timing->histogram.add(ns);
+  a.frequency_response = {{10.0, 1.0, -0.1}, {100.0, 0.5, -1.2}};
   a.steps = 500000;
   a.wall_s = 0.05;
   Run b = a;
@@ -43,6 +44,7 @@ Report sample() {
   b.status = "diverged";
   b.diverged_at_s = 1e-4;
   b.timing.reset();
+  b.frequency_response.clear();
   b.metrics = {{"rmse_m", 1.0}};
   r.runs = {a, b};
   return r;
@@ -67,6 +69,10 @@ TEST(Report, RoundTripsThroughJson) {
   EXPECT_EQ(back.runs[0].timing->host, "node1");
   EXPECT_EQ(back.runs[0].timing->histogram.counts(), r.runs[0].timing->histogram.counts());
   EXPECT_EQ(back.runs[0].timing->histogram.total(), 5u);
+  ASSERT_EQ(back.runs[0].frequency_response.size(), 2u);
+  EXPECT_EQ(back.runs[0].frequency_response[1].gain, 0.5);
+  EXPECT_EQ(back.runs[0].frequency_response[1].phase_rad, -1.2);
+  EXPECT_TRUE(back.runs[1].frequency_response.empty());
   EXPECT_EQ(back.runs[0].seed, 7u);
   EXPECT_EQ(back.runs[1].status, "diverged");
   EXPECT_EQ(back.runs[1].diverged_at_s, 1e-4);
