@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <mutex>
 
 #include "core/exception_text.hpp"
 #include "core/interrupts.hpp"
@@ -35,10 +36,22 @@ bool write_all(int fd, const char* data, std::size_t n) {
 
 ChildResult run_in_child(const std::function<std::string()>& work, double timeout_s) {
   int fds[2];
-  if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t parent = ::getpid();
+  // Cases are isolated from several threads at once. A fork by another thread between this
+  // pipe() and the close of its write end below would copy that write end into the other
+  // child, and this case's EOF would wait for that child to end too: for a hanging case,
+  // until its timeout (seen under ASan, whose slow fork widens the window). Holding the lock
+  // from pipe() to close(), no fork happens in between.
+  static std::mutex fork_lock;
+  std::unique_lock<std::mutex> forking(fork_lock);
+  if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid < 0) {
+    const int e = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(e));
+  }
   if (pid == 0) {
     // Its own process group, so that an interrupt kills it and whatever it started; and killed
     // with the parent if the parent dies without cleaning up (SIGKILL, a crash).
@@ -60,6 +73,7 @@ ChildResult run_in_child(const std::function<std::string()>& work, double timeou
     ::_exit(code);  // no atexit handlers, no destructors of the parent's statics
   }
   ::close(fds[1]);
+  forking.unlock();
   ::setpgid(pid, pid);  // also here: the group exists before anyone signals it
   register_child(pid);
 
