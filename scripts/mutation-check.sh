@@ -56,11 +56,11 @@ mutation max-error-signed bench/metrics.cpp '^(Metrics|Simulate)\.' \
   's/\Qif (a > max_abs_) {\E\n(\s*)\Qmax_abs_ = a;\E/if (e > max_abs_) {\n$1max_abs_ = e;/'
 mutation metrics-of-measured-y bench/simulate.cpp '^(Simulate|Runner|Metrics)\.' \
   's/\Qmetrics->add(t, ref.r, y_true,\E/metrics->add(t, ref.r, m.y,/'
-mutation terminal-term-sign controllers/tsm_smdo.cpp '^(TsmSmdo|EveryController|ControllerRegistry)\.' \
+mutation terminal-term-sign controllers/tsm_smdo.cpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
   's/\Qconst double s = edot + p_.mu *\E/const double s = edot - p_.mu */'
-mutation f-hat-not-subtracted controllers/tsm_smdo.cpp '^(TsmSmdo|EveryController|ControllerRegistry)\.' \
+mutation f-hat-not-subtracted controllers/tsm_smdo.cpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
   's/\Q(-a - reach - f_hat_) * b_inv_\E/(-a - reach) * b_inv_/'
-mutation k0-term-dropped controllers/tsm_smdo.cpp '^(TsmSmdo|EveryController|ControllerRegistry)\.' \
+mutation k0-term-dropped controllers/tsm_smdo.cpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
   's/\Qk0_term = p_.k0 * e0dot;\E/k0_term = 0.0;/'
 
 mkdir -p "$src" "$build"
@@ -103,7 +103,9 @@ status=0
 for i in "${!names[@]}"; do
   name=${names[$i]} file=${files[$i]} tests=${tests_of[$i]} subst=${substs[$i]}
   if [ ${#only[@]} -gt 0 ] && [[ ! " ${only[*]} " == *" $name "* ]]; then continue; fi
-  # The unmutated tests must pass, or a failure says nothing about the mutation.
+  # The unmutated tests must pass, or a failure says nothing about the mutation. The build
+  # first: the previous mutation was reverted in the source only.
+  build_all || { echo "mutation-check: the unmutated source does not build (see $work/build.log)" >&2; exit 2; }
   if ! ctest --test-dir "$build" -R "$tests" -j "$jobs" >"$work/$name.base.log" 2>&1; then
     rows+=("$name"$'\t'"$file"$'\t'"BASELINE FAILS: $(failed_tests "$work/$name.base.log")")
     status=1
@@ -128,7 +130,7 @@ for i in "${!names[@]}"; do
     outcome="caught by: $(failed_tests "$work/$name.log")"
   fi
   cp "$work/original" "$src/$file"
-  touch "$src/$file"  # newer than the mutated object: rebuilt by the next build
+  touch "$src/$file"  # newer than the mutated object: rebuilt before the next baseline
   rows+=("$name"$'\t'"$file"$'\t'"$outcome")
   echo "  $name: $outcome"
 done
