@@ -32,12 +32,17 @@ if grep -q '"rmse_m": null' "$work/report.json"; then
   exit 1
 fi
 "$work/prefix/bin/ctrlbench" list controllers --plugin "$work/build/libsuper_twisting.so" | grep "super_twisting.*libsuper_twisting.so" > /dev/null
-# The installed microbenchmarks load the plugin too, and say so in --help.
-"$work/prefix/bin/ctrlbench_microbench" --help | grep -- "--plugin PATH" > /dev/null  # not -q: grep must read it all, or the writer dies of SIGPIPE (141) under pipefail
-"$work/prefix/bin/ctrlbench_microbench" --plugin "$work/build/libsuper_twisting.so" \
-  --benchmark_filter='BM_ControllerStep/super_twisting$' --benchmark_min_time=0.01 > "$work/micro.log" 2>&1 || {
-  cat "$work/micro.log"
-  exit 1
-}
-grep -q "BM_ControllerStep/super_twisting" "$work/micro.log"
+# The installed microbenchmarks load the plugin too, and say so in --help (where they are built:
+# the sanitizer build turns them off).
+if [ -e "$build_dir/bench/ctrlbench_microbench" ]; then
+  "$work/prefix/bin/ctrlbench_microbench" --help | grep -- "--plugin PATH" > /dev/null  # not -q: grep must read it all, or the writer dies of SIGPIPE (141) under pipefail
+  "$work/prefix/bin/ctrlbench_microbench" --plugin "$work/build/libsuper_twisting.so" \
+    --benchmark_filter='BM_ControllerStep/super_twisting$' --benchmark_min_time=0.01 > "$work/micro.log" 2>&1 || {
+    cat "$work/micro.log"
+    exit 1
+  }
+  grep -q "BM_ControllerStep/super_twisting" "$work/micro.log"
+else
+  echo "microbenchmarks not built (CTRLBENCH_BUILD_BENCHMARKS=OFF): not checked"
+fi
 echo "installed package, example plugin: ok"
