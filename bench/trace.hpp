@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/nominal_model.hpp"
+#include "core/sample.hpp"
 
 namespace ctrlbench {
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/nominal_model.hpp"
+#include "core/sample.hpp"
 
 namespace ctrlbench {
 

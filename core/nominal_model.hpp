@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// What a model-based controller may know of the plant, and what it sees at each step.
+/// What a model-based controller may know of the plant (what it sees at each step: core/sample.hpp).
 
 #include <limits>
 
@@ -14,16 +14,6 @@ struct NominalModel {
   double b = 1.0;   ///< m/(V·s²)
   double u_min = -std::numeric_limits<double>::infinity();  ///< V
   double u_max = std::numeric_limits<double>::infinity();   ///< V
-};
-
-/// What a controller sees at step k.
-struct Sample {
-  double t = 0.0;      ///< s
-  double y = 0.0;      ///< measured position, m
-  double ydot = 0.0;   ///< measured (or estimated) velocity, m/s
-  double r = 0.0;      ///< reference, m
-  double rdot = 0.0;   ///< m/s
-  double rddot = 0.0;  ///< m/s²
 };
 
 }  // namespace ctrlbench
