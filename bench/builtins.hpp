@@ -2,7 +2,10 @@
 /// @file
 /// Every built-in registry, filled.
 
-#include "plugins/registries.hpp"
+#include "controllers/builtin_controllers.hpp"
+#include "core/registries.hpp"
+#include "plants/builtin_plants.hpp"
+#include "references/builtin_references.hpp"
 
 namespace ctrlbench {
 

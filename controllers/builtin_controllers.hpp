@@ -4,12 +4,9 @@
 /// bl_smc (boundary-layer SMC) and pid. Added by this explicit function, not by static
 /// initialisers; plugins add theirs to the same registry.
 
-#include "controllers/controller.hpp"
-#include "core/registry.hpp"
+#include "core/registries.hpp"
 
 namespace ctrlbench {
-
-using ControllerRegistry = Registry<Controller>;
 
 void register_builtin_controllers(ControllerRegistry& registry);
 

@@ -6,12 +6,9 @@
 
 #include <numbers>
 
-#include "core/registry.hpp"
-#include "plants/sampled_plant.hpp"
+#include "core/registries.hpp"
 
 namespace ctrlbench {
-
-using PlantRegistry = Registry<SampledPlant>;
 
 /// Table 1 of the paper.
 namespace table1 {

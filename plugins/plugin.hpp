@@ -22,7 +22,7 @@
 #include "controllers/controller.hpp"
 #include "core/params.hpp"
 #include "plants/plant.hpp"
-#include "plugins/registries.hpp"
+#include "core/registries.hpp"
 #include "references/reference.hpp"
 
 namespace ctrlbench {

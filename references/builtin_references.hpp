@@ -4,12 +4,9 @@
 /// presets: step_1um … step_4um (5 ms), sine_5hz … sine_100hz (4 µm peak-to-peak, two
 /// periods), stair_100x10nm and stair_1000x1nm (10 ms a stair), Section 4.
 
-#include "core/registry.hpp"
-#include "references/reference.hpp"
+#include "core/registries.hpp"
 
 namespace ctrlbench {
-
-using ReferenceRegistry = Registry<Reference>;
 
 void register_builtin_references(ReferenceRegistry& registry);
 
