@@ -17,7 +17,10 @@ target_sources(ctrlbench_framework PRIVATE builtin_suites.cpp builtins.cpp hyste
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 target_link_libraries(ctrlbench_framework PRIVATE OpenSSL::Crypto)
 
-add_executable(ctrlbench main.cpp)
+# The command line: one file a subcommand (bench/cli/subcommands.cpp lists them); the engine
+# above knows nothing of it.
+add_executable(ctrlbench cli/main.cpp cli/subcommands.cpp cli/inputs.cpp cli/demo.cpp cli/run.cpp cli/merge.cpp
+  cli/reproduce.cpp cli/compare.cpp cli/report.cpp cli/list.cpp)
 target_link_libraries(ctrlbench PRIVATE ctrlbench_framework CLI11::CLI11 ctrlbench_options)
 
 if(CTRLBENCH_BUILD_BENCHMARKS)
