@@ -28,11 +28,35 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
+// Instruction counts are exact for one binary: no statistics, a relative tolerance (the
+// "instructions" rule, +2 % by default). Judged where both reports measured them; the host
+// does not matter (the count is the binary's, not the machine's).
+void judge_instructions(const Run& b, double next, double base, const char* what, const Policy& policy,
+                        Comparison& c) {
+  if (base <= 0) return;
+  const Rule* rule = policy.rule_for("instructions");
+  if (!rule || rule->direction == Direction::ignore) return;
+  if (next <= 0) {
+    c.problems.push_back(b.id + ": instructions per step (" + what + ") is in the base, not measured in the new report");
+    return;
+  }
+  if (std::abs(next - base) <= std::max(rule->abs_tol, rule->rel_tol * base)) return;
+  Change ch{b.id, std::string("instructions per step (") + what + ")", base, next, next / base, 0, 1, "",
+            "instructions"};
+  if (rule->direction == Direction::informational) {
+    ch.verdict = "changed";
+  } else {
+    ch.verdict = next > base ? "regressed" : "improved";
+  }
+  c.changes.push_back(ch);
+}
+
 }  // namespace
 
 Policy Policy::builtin() {
   Policy p;
-  p.rules = {rule("timing", Direction::lower)};
+  p.rules = {rule("timing", Direction::lower), rule("instructions", Direction::lower)};
+  p.rules.back().rel_tol = 0.02;
   for (const MetricInfo& m : metric_table()) {
     Rule r = rule(std::string(m.name), m.direction, m.abs_tol);
     r.rel_tol = m.rel_tol;
@@ -92,6 +116,18 @@ bool Comparison::regressed() const {
          std::any_of(changes.begin(), changes.end(), [](const Change& c) { return c.verdict == "regressed"; });
 }
 
+std::vector<std::string> Comparison::alarms() const {
+  std::vector<std::string> out;
+  for (const char* kind : {"accuracy", "wall_time", "instructions"}) {
+    if (std::any_of(changes.begin(), changes.end(),
+                    [kind](const Change& c) { return c.verdict == "regressed" && c.kind == kind; })) {
+      out.emplace_back(kind);
+    }
+  }
+  if (!missing.empty() || !problems.empty()) out.emplace_back("problems");
+  return out;
+}
+
 double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b) {
   const double n1 = static_cast<double>(a.size()), n2 = static_cast<double>(b.size());
   if (a.empty() || b.empty()) return 1.0;
@@ -149,7 +185,7 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
     }
     const Run& n = *it->second;
     seen[key_of(b)] = true;
-    if (scope != Scope::timing) {
+    if (scope != Scope::timing && scope != Scope::instructions) {
       if (b.status != n.status) {
         Change ch{b.id, "status (" + b.status + " -> " + n.status + ")", 0, 0, 0, 0, 1, ""};
         ch.verdict = b.status == "ok" ? "regressed" : (n.status == "ok" ? "improved" : "regressed");
@@ -195,6 +231,11 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
       }
     }
     if (scope != Scope::accuracy && b.timing && n.timing) {
+      judge_instructions(b, n.timing->instructions_per_step, b.timing->instructions_per_step, "step", policy, c);
+      judge_instructions(b, n.timing->loop_instructions_per_step, b.timing->loop_instructions_per_step,
+                         "closed loop", policy, c);
+    }
+    if (scope != Scope::accuracy && scope != Scope::instructions && b.timing && n.timing) {
       const Rule* rule = policy.rule_for("timing");
       if (!rule || rule->direction == Direction::ignore) continue;
       const double mb = mean(b.timing->sketch_ns), mn = mean(n.timing->sketch_ns);
@@ -204,7 +245,7 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
         if (!normalize) continue;
       }
       Change ch{b.id, "timing (mean step, ns)", mb, mn, mn / mb, cal_ratio > 0 ? mn / mb / cal_ratio : 0.0,
-                mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns), ""};
+                mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns), "", "wall_time"};
       const double judged = normalize && cal_ratio > 0 ? ch.normalized_ratio : ch.ratio;
       if (ch.p_value >= rule->alpha) continue;
       if (judged > 1 + rule->min_effect) ch.verdict = "regressed";
@@ -244,7 +285,19 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
     for (const auto& what : c.timed_on_other_hosts) os << (md ? "- " : "  ") << what << "\n";
   }
   for (const auto& p : c.problems) os << (md ? "- " : "") << "cannot judge: " << p << "\n";
-  os << (c.regressed() ? "REGRESSED\n" : "ok: nothing regressed\n");
+  if (!c.regressed()) {
+    os << "ok: nothing regressed\n";
+    return;
+  }
+  os << "REGRESSED:";
+  const char* sep = " ";
+  for (const auto& kind : c.alarms()) {
+    os << sep << (kind == "wall_time" ? "wall time (statistical test)"
+                  : kind == "instructions" ? "instruction count (exact)"
+                                           : kind);
+    sep = ", ";
+  }
+  os << "\n";
 }
 
 nlohmann::json to_json(const Comparison& c) {
@@ -252,10 +305,11 @@ nlohmann::json to_json(const Comparison& c) {
   for (const auto& ch : c.changes) {
     changes.push_back({{"id", ch.id}, {"metric", ch.metric}, {"base", ch.base}, {"new", ch.next},
                        {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
-                       {"verdict", ch.verdict}});
+                       {"verdict", ch.verdict}, {"kind", ch.kind}});
   }
   return {{"changes", changes}, {"missing", c.missing}, {"added", c.added},
-          {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems}, {"regressed", c.regressed()}};
+          {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems}, {"regressed", c.regressed()},
+          {"alarms", c.alarms()}};
 }
 
 }  // namespace ctrlbench::report

@@ -4,7 +4,9 @@
 /// parameters and seed; every metric is judged by a policy. Accuracy is deterministic and
 /// gets relative tolerances; timing is noisy and is judged by a Mann-Whitney U test on the
 /// two runs' per-step time sketches together with a minimum effect size, so a rerun of the
-/// same binary does not alarm.
+/// same binary does not alarm. Instruction counts (`ctrlbench cost`) are exact for one binary
+/// and get a tight relative tolerance (+2 % by default): the speed gate that a CI runner's
+/// noise cannot trip. Each alarm says which of the three kinds fired.
 
 #include <ostream>
 #include <string>
@@ -18,7 +20,8 @@
 namespace ctrlbench::report {
 
 struct Rule {
-  std::string metric;  ///< glob (fnmatch); "timing" is the per-step time
+  std::string metric;  ///< glob (fnmatch); "timing" is the per-step time, "instructions" the
+                       ///< instructions per step of the step and of the closed loop
   Direction direction = Direction::lower;
   double rel_tol = 1e-6;     ///< accuracy: |new − base| ≤ max(abs_tol, rel_tol·|base|) is no change
   double abs_tol = 0.0;
@@ -44,6 +47,7 @@ struct Change {
   double normalized_ratio = 0;  ///< timing: ratio / (calibration ratio), 0 when unknown
   double p_value = 1;           ///< timing
   std::string verdict;          ///< regressed | improved | changed (informational metrics)
+  std::string kind = "accuracy";  ///< accuracy | wall_time | instructions: which test judged it
 };
 
 struct Comparison {
@@ -58,9 +62,13 @@ struct Comparison {
   /// covers. Each fails the gate, as does a missing run.
   std::vector<std::string> problems;
   bool regressed() const;
+  /// The kinds (Change::kind) with a regression, and "problems" for what could not be
+  /// judged; empty when nothing regressed.
+  std::vector<std::string> alarms() const;
 };
 
-enum class Scope { all, accuracy, timing };
+/// timing: wall time and instruction counts; instructions: the counts alone.
+enum class Scope { all, accuracy, timing, instructions };
 
 /// `normalize`: judge timing on ratios divided by the calibration kernels' ratio (the only
 /// timing judged across hosts).

@@ -58,7 +58,9 @@ nlohmann::json to_json(const Timing& t) {
           {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
           {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns},
           {"repetitions", t.repetitions}, {"p999_ns_worst_repetition", t.p999_ns_worst_repetition},
-          {"sketch_ns", t.sketch_ns}, {"host", t.host}, {"histogram", histogram_json(t.histogram)}};
+          {"sketch_ns", t.sketch_ns}, {"host", t.host}, {"histogram", histogram_json(t.histogram)},
+          {"instructions_per_step", t.instructions_per_step},
+          {"loop_instructions_per_step", t.loop_instructions_per_step}};
 }
 
 Timing timing_from_json(const nlohmann::json& j) {
@@ -82,6 +84,8 @@ Timing timing_from_json(const nlohmann::json& j) {
   t.sketch_ns = j.value("sketch_ns", std::vector<double>{});
   t.host = j.value("host", std::string());
   if (j.contains("histogram") && !j.at("histogram").is_null()) t.histogram = histogram_from_json(j.at("histogram"));
+  t.instructions_per_step = j.value("instructions_per_step", 0.0);  // 0 in reports that predate it
+  t.loop_instructions_per_step = j.value("loop_instructions_per_step", 0.0);
   return t;
 }
 

@@ -39,6 +39,12 @@ struct Timing {
   std::vector<double> sketch_ns;  ///< per-step means of 200 consecutive blocks of steps
   std::string host;               ///< where it was timed (empty in reports that predate it)
   StepHistogram histogram;        ///< every timed step (empty in reports that predate it)
+  /// Instructions (callgrind's Ir) a step of Controller::step on the recorded inputs, and a
+  /// step of the whole closed loop: `ctrlbench cost` measures them (bench/cost/cost.hpp); 0
+  /// where not measured. Exact and the same on every run of one binary, so CI can gate on
+  /// them tightly; blind to latency and cache effects, so the wall-time statistics stay.
+  double instructions_per_step = 0;
+  double loop_instructions_per_step = 0;
 };
 
 struct Run {
