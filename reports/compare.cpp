@@ -12,8 +12,38 @@
 namespace ctrlbench::report {
 namespace {
 
-std::string key_of(const Run& r) {
-  return r.controller + "|" + r.plant + "|" + r.reference + "|" + r.params.dump() + "|" + std::to_string(r.seed);
+// The id names a case by its labels; parameters are what may change between two reports.
+std::string key_of(const Run& r) { return r.id + "|" + std::to_string(r.seed); }
+
+// {"controller": {"kp": 1}, ...} as {"controller.kp": "1", ...}.
+std::map<std::string, std::string> flat_params(const nlohmann::json& params) {
+  std::map<std::string, std::string> out;
+  if (!params.is_object()) return out;
+  for (const auto& [part, values] : params.items()) {
+    if (!values.is_object()) {
+      out[part] = values.dump();
+      continue;
+    }
+    for (const auto& [name, value] : values.items()) out[part + "." + name] = value.dump();
+  }
+  return out;
+}
+
+void diff_params(const Run& b, const Run& n, std::vector<ParamChange>& out) {
+  const std::pair<const char*, const std::string Run::*> names[] = {
+      {"controller", &Run::controller}, {"plant", &Run::plant}, {"reference", &Run::reference}};
+  for (const auto& [what, member] : names) {
+    if (b.*member != n.*member) out.push_back({b.id, what, b.*member, n.*member});
+  }
+  const auto pb = flat_params(b.params), pn = flat_params(n.params);
+  for (const auto& [name, value] : pb) {
+    const auto it = pn.find(name);
+    if (it == pn.end()) out.push_back({b.id, name, value, "-"});
+    else if (it->second != value) out.push_back({b.id, name, value, it->second});
+  }
+  for (const auto& [name, value] : pn) {
+    if (!pb.count(name)) out.push_back({b.id, name, "-", value});
+  }
 }
 
 Rule rule(std::string metric, Direction d, double abs_tol = 0.0) {
@@ -185,6 +215,8 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
     }
     const Run& n = *it->second;
     seen[key_of(b)] = true;
+    ++c.matched;
+    diff_params(b, n, c.param_changes);
     if (scope != Scope::timing && scope != Scope::instructions) {
       if (b.status != n.status) {
         Change ch{b.id, "status (" + b.status + " -> " + n.status + ")", 0, 0, 0, 0, 1, ""};
@@ -257,11 +289,24 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
   for (const Run& n : next.runs) {
     if (!seen.count(key_of(n))) c.added.push_back(n.id);
   }
+  if (c.matched == 0 && !base.runs.empty()) {
+    c.problems.push_back("no run of the new report has the id of a run of the base: reports of two suites?");
+  }
   return c;
 }
 
 void write_text(std::ostream& os, const Comparison& c, bool md) {
   char line[512];
+  if (!c.param_changes.empty()) {
+    os << (md ? "**Parameters changed** (runs matched by id):\n\n| run | parameter | base | new |\n|---|---|---|---|\n"
+              : "parameters changed (runs matched by id):\n");
+    for (const auto& p : c.param_changes) {
+      const char* fmt = md ? "| %s | %s | %s | %s |\n" : "  %-34s %-26s %s -> %s\n";
+      std::snprintf(line, sizeof line, fmt, p.id.c_str(), p.param.c_str(), p.base.c_str(), p.next.c_str());
+      os << line;
+    }
+    os << "\n";
+  }
   if (c.changes.empty()) {
     os << "no metric changed beyond the policy's tolerances\n";
   } else {
@@ -307,9 +352,13 @@ nlohmann::json to_json(const Comparison& c) {
                        {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
                        {"verdict", ch.verdict}, {"kind", ch.kind}});
   }
-  return {{"changes", changes}, {"missing", c.missing}, {"added", c.added},
-          {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems}, {"regressed", c.regressed()},
-          {"alarms", c.alarms()}};
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : c.param_changes) {
+    params.push_back({{"id", p.id}, {"param", p.param}, {"base", p.base}, {"new", p.next}});
+  }
+  return {{"changes", changes}, {"param_changes", params}, {"matched", c.matched}, {"missing", c.missing},
+          {"added", c.added}, {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems},
+          {"regressed", c.regressed()}, {"alarms", c.alarms()}};
 }
 
 }  // namespace ctrlbench::report

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Comparing two reports, the CI gate: runs are matched by controller, plant, reference,
-/// parameters and seed; every metric is judged by a policy. Accuracy is deterministic and
+/// Comparing two reports, the CI gate: runs are matched by id (labels, where given) and seed,
+/// so a retuned controller is the same run with other parameters, and the parameter change is
+/// reported beside the metric change; every metric is judged by a policy. Accuracy is deterministic and
 /// gets relative tolerances; timing is noisy and is judged by a Mann-Whitney U test on the
 /// two runs' per-step time sketches together with a minimum effect size, so a rerun of the
 /// same binary does not alarm. Instruction counts (`ctrlbench cost`) are exact for one binary
@@ -50,8 +51,18 @@ struct Change {
   std::string kind = "accuracy";  ///< accuracy | wall_time | instructions: which test judged it
 };
 
+/// A parameter of a matched run that differs between the reports, or the registered name of
+/// its controller, plant or reference. Values are JSON text ("-": absent on that side).
+struct ParamChange {
+  std::string id;
+  std::string param;  ///< "controller.kp", "plant.k", ..., or "controller" for the name
+  std::string base, next;
+};
+
 struct Comparison {
   std::vector<Change> changes;
+  std::vector<ParamChange> param_changes;
+  std::size_t matched = 0;           ///< runs of the base found in the new report
   std::vector<std::string> missing;  ///< in the base, not in the new report
   std::vector<std::string> added;    ///< in the new report, not in the base
   /// Runs whose timing was not judged: timed on two hosts ("id: HOST -> HOST"), without
@@ -59,7 +70,7 @@ struct Comparison {
   std::vector<std::string> timed_on_other_hosts;
   /// What the gate cannot judge, each naming the run and the metric: a base with no runs,
   /// duplicate runs, a metric of the base missing from the new report, a metric no rule
-  /// covers. Each fails the gate, as does a missing run.
+  /// covers, no run matched at all. Each fails the gate, as does a missing run.
   std::vector<std::string> problems;
   bool regressed() const;
   /// The kinds (Change::kind) with a regression, and "problems" for what could not be

@@ -4,6 +4,7 @@
 
 #include "bench/cli/inputs.hpp"
 #include "bench/cli/subcommand.hpp"
+#include "core/config_error.hpp"
 #include "core/json_file.hpp"
 #include "reports/compare.hpp"
 
@@ -30,6 +31,11 @@ int run_compare(const CompareArgs& args) {
                      : args.only == "timing" ? report::Scope::timing
                                              : report::Scope::all;
   const report::Comparison c = report::compare(base, next, policy, scope, args.normalize);
+  if (c.matched == 0 && !base.runs.empty()) {  // nothing was compared: not a verdict
+    throw ConfigError(args.next + ": no run has the id of a run of " + args.base + " (base: " + base.runs[0].id +
+                      ", ...; new: " + (next.runs.empty() ? std::string("no runs") : next.runs[0].id + ", ...") +
+                      "): compare two reports of one suite");
+  }
   if (args.format == "json") {
     std::cout << report::to_json(c).dump(2) << "\n";
   } else {

@@ -18,6 +18,7 @@ namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 using Result = ctrlbench::testing::CommandResult;
@@ -123,10 +124,25 @@ TEST_F(Cli, CompareExitCodes) {
   const Result gone = run("compare " + base + " " + write("fewer.json", fewer.dump()));
   EXPECT_EQ(gone.code, 1);
   EXPECT_THAT(gone.output, HasSubstr("pid/li2014/step_1um: metric overshoot_pct is in the base, missing"));
+  // No run matched: nothing was compared, and that is bad input, not a verdict.
   fewer["runs"] = nlohmann::json::array();
   const Result none = run("compare " + base + " " + write("none.json", fewer.dump()));
-  EXPECT_EQ(none.code, 1);
-  EXPECT_THAT(none.output, HasSubstr("missing in the new report: pid/li2014/step_1um"));
+  EXPECT_EQ(none.code, 2);
+  EXPECT_THAT(none.output, HasSubstr("none.json: no run has the id of a run of"));
+  nlohmann::json relabelled = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
+  relabelled["runs"][0]["id"] = "pid_v2/li2014/step_1um";
+  const Result other = run("compare " + base + " " + write("relabelled.json", relabelled.dump()));
+  EXPECT_EQ(other.code, 2);
+  EXPECT_THAT(other.output, AllOf(HasSubstr("base: pid/li2014/step_1um"), HasSubstr("new: pid_v2/li2014/step_1um")));
+
+  // A retuned controller keeps its id: its parameter change is shown beside the metric change.
+  nlohmann::json retuned = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
+  retuned["runs"][0]["params"]["controller"]["kp"] = 12345.0;
+  retuned["runs"][0]["metrics"]["rmse_m"] = retuned["runs"][0]["metrics"]["rmse_m"].get<double>() * 2;
+  const Result tuned = run("compare " + base + " " + write("retuned.json", retuned.dump()));
+  EXPECT_EQ(tuned.code, 1);
+  EXPECT_THAT(tuned.output, AllOf(HasSubstr("parameters changed"), HasSubstr("controller.kp"), HasSubstr("-> 12345"),
+                                  HasSubstr("rmse_m"), Not(HasSubstr("missing in the new report"))));
   fewer["runs"] = nlohmann::json::object();
   const Result object = run("compare " + base + " " + write("object.json", fewer.dump()));
   EXPECT_EQ(object.code, 2);

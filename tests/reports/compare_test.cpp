@@ -85,6 +85,45 @@ TEST(Compare, NewAndMissingRunsAreListed) {
   EXPECT_EQ(c.added, std::vector<std::string>{"tsm/li2014/step_1um"});
 }
 
+TEST(Compare, ARetunedControllerIsTheSameRunWithItsParameterChangesListed) {
+  report::Run before = run("pid", 1e-8);
+  before.params["controller"] = {{"kp", 1.0}, {"ki", 5.0}};
+  report::Run after = run("pid", 1.5e-8);
+  after.params["controller"] = {{"kp", 2.0}, {"ki", 5.0}, {"kd", 0.5}};
+  const Comparison c = judge(report({before}), report({after}));
+  EXPECT_TRUE(c.missing.empty());
+  EXPECT_TRUE(c.added.empty());
+  EXPECT_EQ(c.matched, 1u);
+  ASSERT_EQ(c.param_changes.size(), 2u);
+  EXPECT_EQ(c.param_changes[0].param, "controller.kp");
+  EXPECT_EQ(c.param_changes[0].base, "1.0");
+  EXPECT_EQ(c.param_changes[0].next, "2.0");
+  EXPECT_EQ(c.param_changes[1].param, "controller.kd");
+  EXPECT_EQ(c.param_changes[1].base, "-");
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes[0].verdict, "regressed");  // a worse tuning is judged like any other change
+  std::ostringstream text;
+  write_text(text, c, false);
+  EXPECT_THAT(text.str(), HasSubstr("controller.kp"));
+  EXPECT_THAT(text.str(), HasSubstr("1.0 -> 2.0"));
+}
+
+TEST(Compare, AControllerSwappedUnderOneLabelIsAParameterChangeToo) {
+  report::Run swapped = run("tsm", 1e-8);
+  swapped.id = "pid/li2014/step_1um";
+  const Comparison c = judge(report({run("pid", 1e-8)}), report({swapped}));
+  ASSERT_EQ(c.param_changes.size(), 1u);
+  EXPECT_EQ(c.param_changes[0].param, "controller");
+  EXPECT_EQ(c.param_changes[0].next, "tsm");
+}
+
+TEST(Compare, NoMatchedRunFailsTheGate) {
+  const Comparison c = judge(report({run("pid", 1e-8)}), report({run("tsm", 1e-8)}));
+  EXPECT_EQ(c.matched, 0u);
+  EXPECT_TRUE(c.regressed());
+  EXPECT_THAT(c.problems, ::testing::Contains(HasSubstr("no run of the new report has the id")));
+}
+
 TEST(Compare, AStepThatStopsSettlingOrARunThatDivergesRegresses) {
   report::Run nan = run("pid", 1e-8);
   nan.metrics["settling_time_s"] = std::nan("");

@@ -153,12 +153,20 @@ TEST(Gate, AnEmptyBaseFails) {
   EXPECT_TRUE(judge(real_report(), empty).regressed());
 }
 
-TEST(Gate, TwoRunsOfTheSameCaseFail) {
+// Runs are matched by id: the same case under a second label is another run, new on one side
+// and missing (a failure) on the other; two runs of one id are a problem in either report.
+TEST(Gate, RunsAreMatchedByIdNotByWhatTheyRun) {
   Report twice = real_report();
   twice.runs.push_back(twice.runs[0]);
   twice.runs.back().id += "_again";  // another id, the same controller, plant, reference, params, seed
   EXPECT_TRUE(judge(twice, real_report()).regressed());
-  EXPECT_TRUE(judge(real_report(), twice).regressed());
+  const Comparison more = judge(real_report(), twice);
+  EXPECT_EQ(more.added, std::vector<std::string>{twice.runs.back().id});
+  EXPECT_FALSE(more.regressed());
+  Report same_id = real_report();
+  same_id.runs.push_back(same_id.runs[0]);
+  EXPECT_TRUE(judge(same_id, real_report()).regressed());
+  EXPECT_TRUE(judge(real_report(), same_id).regressed());
 }
 
 TEST(Gate, ReportsTheReaderRefuses) {
