@@ -19,6 +19,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/have_tool.hpp"
 #include "../common/run_command.hpp"
 #include "hostile_fixture.hpp"
 
@@ -92,7 +93,7 @@ std::string read_all(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(is)), {});
 }
 
-bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+bool have_gnuplot() { return ctrlbench::testing::have_tool("gnuplot"); }
 
 TEST_F(Hostile, ANewlineInAnyNameOrLabelIsRefusedBeforeAnythingRuns) {
   const std::string payload = R"(p\nsystem(\"touch pwned\")\n#)";

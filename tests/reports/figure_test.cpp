@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/have_tool.hpp"
 #include "reports/figure.hpp"
 
 namespace ctrlbench::report {
@@ -86,7 +87,7 @@ TEST(GnuplotString, KeepsOnlyAFixedSafeSetAndEscapesTheRestAsOctal) {
 }
 
 TEST_F(FigureTest, EveryHostileTitleIsDrawnAsItselfAndRunsNothing) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  if (!ctrlbench::testing::have_tool("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
   Figure f;
   f.title = kHostile[18];
   f.xlabel = kHostile[3];
@@ -116,7 +117,7 @@ TEST_F(FigureTest, RefusesAColourThatIsNotHexAndCleansUp) {
 }
 
 TEST_F(FigureTest, AFailingGnuplotLeavesNoTargetAndNoScratch) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot is not installed";
+  if (!ctrlbench::testing::have_tool("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
   Figure f;
   f.log_x = true;  // every x is 0 or negative: gnuplot refuses the log scale
   f.series.push_back({"a", "#000000", Series::Style::line, 1.5, {-1.0, 0.0}, {0.0, 1.0}});
