@@ -109,11 +109,8 @@ void write_bode(const std::vector<const Run*>& runs, ColourOf& colour_of, const 
   gain.ylabel = "gain (dB)";
   phase.title = "closed-loop frequency response y/r: phase";
   phase.ylabel = "phase (degrees)";
-  std::vector<std::string> drawn;
-  for (const Run* run : runs) {
-    const std::string controller = id_parts(run->id)[0];
-    if (run->frequency_response.empty() || std::find(drawn.begin(), drawn.end(), controller) != drawn.end()) continue;
-    drawn.push_back(controller);
+  for (const auto& [controller, run] :
+       first_run_per_controller(runs, [](const Run& run) { return !run.frequency_response.empty(); })) {
     Series g{controller, colour_of(controller), Series::Style::line, 1.5, {}, {}};
     Series p = g;
     for (const FrequencyPoint& point : run->frequency_response) {
@@ -125,7 +122,7 @@ void write_bode(const std::vector<const Run*>& runs, ColourOf& colour_of, const 
     gain.series.push_back(std::move(g));
     phase.series.push_back(std::move(p));
   }
-  if (drawn.empty()) return;
+  if (gain.series.empty()) return;
   for (Figure* f : {&gain, &phase}) {
     f->xlabel = "frequency (Hz)";
     f->log_x = true;
@@ -266,17 +263,9 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
   }
 
   // Per-step timing: the distribution of each controller's first timed run, with the budget.
-  double budget = 0.0;
-  std::vector<std::pair<std::string, const Run*>> timed;  // one run per controller: its first
-  for (const Run& run : r.runs) {
-    const std::string controller = id_parts(run.id)[0];
-    if (!run.timing) continue;
-    bool seen = false;
-    for (const auto& t : timed) seen = seen || t.first == controller;
-    if (!seen) timed.push_back({controller, &run});
-    budget = run.timing->budget_ns;
-  }
+  const TimedRuns timed = first_run_per_controller(r.runs, [](const Run& run) { return run.timing.has_value(); });
   if (!timed.empty()) {
+    const double budget = timed.front().second->timing->budget_ns;  // the suite's, one for all runs
     draw_svg(timing_cdf(timed, colour_of, budget), fig / "timing_cdf.svg");
     body << "<section><h2>Per-step compute time</h2><p>" << html_escape(timing_cdf_caption(timed, budget))
          << "</p><figure><img src=\"fig/timing_cdf.svg\" alt=\"per-step timing\"></figure></section>\n";
@@ -284,13 +273,9 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
 
   // The gains behind every row: each controller's parameters as its first run resolved them.
   body << "<section><h2>Parameters</h2><table><tr><th>controller</th><th>parameters</th></tr>\n";
-  std::vector<std::string> listed;
-  for (const Run& run : r.runs) {
-    const std::string controller = id_parts(run.id)[0];
-    if (std::find(listed.begin(), listed.end(), controller) != listed.end()) continue;
-    listed.push_back(controller);
+  for (const auto& [controller, run] : first_run_per_controller(r.runs)) {
     body << "<tr><td>" << html_escape(controller) << "</td><td style=\"text-align:left\">"
-         << html_escape(controller_params_text(run)) << "</td></tr>\n";
+         << html_escape(controller_params_text(*run)) << "</td></tr>\n";
   }
   body << "</table></section>\n";
 

@@ -54,4 +54,23 @@ std::string controller_params_text(const Run& run) {
   return out;
 }
 
+RunPerController first_run_per_controller(const std::vector<const Run*>& runs,
+                                          const std::function<bool(const Run&)>& keep) {
+  RunPerController out;
+  for (const Run* run : runs) {
+    if (keep && !keep(*run)) continue;
+    std::string label = id_parts(run->id)[0];
+    const bool listed = std::any_of(out.begin(), out.end(), [&](const auto& entry) { return entry.first == label; });
+    if (!listed) out.emplace_back(std::move(label), run);
+  }
+  return out;
+}
+
+RunPerController first_run_per_controller(const std::vector<Run>& runs, const std::function<bool(const Run&)>& keep) {
+  std::vector<const Run*> all;
+  all.reserve(runs.size());
+  for (const Run& run : runs) all.push_back(&run);
+  return first_run_per_controller(all, keep);
+}
+
 }  // namespace ctrlbench::report

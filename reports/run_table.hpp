@@ -1,10 +1,13 @@
 #pragma once
 /// @file
 /// What a table of runs shows, one choice for the terminal summary and the HTML page: the
-/// metric columns of one reference's runs, the budget verdict, and a run's parameters.
+/// metric columns of one reference's runs, the budget verdict, a run's parameters, and the
+/// run that stands for each controller where a figure or a list shows it once.
 
+#include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "reports/report.hpp"
@@ -24,5 +27,13 @@ std::string budget_verdict(const Run& run, const char* none = "-");
 
 /// The controller's resolved parameters as "name=value, ..." (numbers to 6 significant digits).
 std::string controller_params_text(const Run& run);
+
+/// Each controller's first run for which `keep` holds (every run when `keep` is empty), in the
+/// order the controllers first appear, with the controller's label (the id's first part).
+using RunPerController = std::vector<std::pair<std::string, const Run*>>;
+RunPerController first_run_per_controller(const std::vector<const Run*>& runs,
+                                          const std::function<bool(const Run&)>& keep = {});
+RunPerController first_run_per_controller(const std::vector<Run>& runs,
+                                          const std::function<bool(const Run&)>& keep = {});
 
 }  // namespace ctrlbench::report

@@ -69,14 +69,9 @@ void write_summary(std::ostream& os, const Report& r) {
     }
   }
   // Each controller's parameters once: the gains behind every row above.
-  std::vector<std::string> listed;
-  for (const Run& run : r.runs) {
-    const std::string label = id_parts(run.id)[0];
-    if (std::find(listed.begin(), listed.end(), label) != listed.end()) continue;
-    if (listed.empty()) os << "\nparameters\n";
-    listed.push_back(label);
-    os << "  " << label << ": " << controller_params_text(run) << "\n";
-  }
+  const RunPerController per_controller = first_run_per_controller(r.runs);
+  if (!per_controller.empty()) os << "\nparameters\n";
+  for (const auto& [label, run] : per_controller) os << "  " << label << ": " << controller_params_text(*run) << "\n";
   if (!r.runs.empty() && r.runs.front().timing) {
     char line[256];
     std::snprintf(line, sizeof line,

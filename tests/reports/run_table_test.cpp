@@ -27,6 +27,23 @@ Run run(const std::string& id, std::map<std::string, double> metrics, std::strin
   return r;
 }
 
+TEST(RunTable, EachControllerIsShownByItsFirstRunThatQualifies) {
+  std::vector<report::Run> runs = {run("b/p/step", {}), run("a/p/step", {}), run("b/p/sine", {}),
+                                   run("a/p/sine", {}), run("c/p/sine", {})};
+  runs[1].timing.reset();
+  const RunPerController all = first_run_per_controller(runs);
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].first, "b");
+  EXPECT_EQ(all[0].second, &runs[0]);
+  EXPECT_EQ(all[1].first, "a");
+  EXPECT_EQ(all[1].second, &runs[1]);
+  EXPECT_EQ(all[2].second, &runs[4]);
+  const RunPerController timed = first_run_per_controller(runs, [](const report::Run& r) { return r.timing.has_value(); });
+  ASSERT_EQ(timed.size(), 3u);
+  EXPECT_EQ(timed[1].first, "a");
+  EXPECT_EQ(timed[1].second, &runs[3]);  // a's first run was not timed
+}
+
 TEST(RunTable, ColumnsAreThoseTheRunsCarryInTheTableOrder) {
   const report::Run step = run("a/p/step", {{"rmse_m", 1e-9}, {"settling_time_s", 1e-4}, {"u_rms_v", 2.0}, {"iae", 1.0}});
   const report::Run other = run("b/p/step", {{"overshoot_pct", 3.0}, {"rmse_m", 2e-9}});
