@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Rewrites reports/baselines/ci_quick.json, the baseline of the CI accuracy gate, from the
-# current build. Run it when a change of accuracy is intended, and commit the result with
-# the change that causes it.
+# Rewrites the baselines of the CI gates from the current build: reports/baselines/ci_quick.json
+# (accuracy) and reports/baselines/cost_builtin.json (instructions per step of the built-in
+# controllers, by callgrind). Run it when a change of accuracy or of cost is intended, and
+# commit the result with the change that causes it.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$root/build}
 BUILD_DIR=$build_dir "$root/scripts/build.sh"
 "$build_dir/bench/ctrlbench" run ci_quick -o "$root/reports/baselines/ci_quick.json"
+env -u CTRLBENCH_PLUGIN_PATH "$build_dir/bench/ctrlbench" cost -o "$root/reports/baselines/cost_builtin.json"

@@ -16,6 +16,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libboost-dev
   libbenchmark-dev googletest libgtest-dev libgmock-dev
   libcli11-dev libssl-dev
+  valgrind
   gnuplot-nox
 )
 if [ "${CTRLBENCH_WITH_TOOLS:-0}" = 1 ]; then

@@ -29,7 +29,8 @@ int run_compare(const CompareArgs& args) {
       });
   const auto scope = args.only == "accuracy" ? report::Scope::accuracy
                      : args.only == "timing" ? report::Scope::timing
-                                             : report::Scope::all;
+                     : args.only == "instructions" ? report::Scope::instructions
+                                                   : report::Scope::all;
   const report::Comparison c = report::compare(base, next, policy, scope, args.normalize);
   if (c.matched == 0 && !base.runs.empty()) {  // nothing was compared: not a verdict
     throw ConfigError(args.next + ": no run has the id of a run of " + args.base + " (base: " + base.runs[0].id +
@@ -55,8 +56,9 @@ void add_compare(CLI::App& sub, CliState& state) {
   sub.add_option("--format", args->format, "text | md (a pull-request comment) | json")
       ->check(CLI::IsMember({"text", "md", "json"}))
       ->capture_default_str();
-  sub.add_option("--only", args->only, "judge all, accuracy or timing")
-      ->check(CLI::IsMember({"all", "accuracy", "timing"}))
+  sub.add_option("--only", args->only, "judge all, accuracy, timing (wall time and instruction counts) or "
+                                       "instructions (the counts of ctrlbench cost alone)")
+      ->check(CLI::IsMember({"all", "accuracy", "timing", "instructions"}))
       ->capture_default_str();
   sub.add_flag("--normalize", args->normalize, "judge timing on ratios divided by the two reports' calibration-"
                                                "kernel ratio (machines of different speed)");

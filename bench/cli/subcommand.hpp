@@ -44,6 +44,7 @@ void add_run(CLI::App& sub, CliState& state);
 void add_merge(CLI::App& sub, CliState& state);
 void add_reproduce(CLI::App& sub, CliState& state);
 void add_compare(CLI::App& sub, CliState& state);
+void add_cost(CLI::App& sub, CliState& state);
 void add_report(CLI::App& sub, CliState& state);
 void add_list(CLI::App& sub, CliState& state);
 

@@ -20,6 +20,10 @@ const std::vector<Subcommand>& subcommands() {
       {"compare",
        "compare two reports, for CI: exit 0 when nothing regressed, 1 when something did, 2 for bad input",
        add_compare},
+      {"cost",
+       "count instructions per step of each controller's step() and of each closed loop under callgrind "
+       "(valgrind): exact for one binary, for a CI gate that machine noise cannot trip",
+       add_cost},
       {"report",
        "write a self-contained HTML comparison page of a report: tables, every controller's response, error "
        "and control signal per reference, the hysteresis loop, per-step timing (figures by gnuplot)",

@@ -1,0 +1,98 @@
+// ctrlbench cost as CI runs it: callgrind's counts per step are exact (the same on every run),
+// a property of the step rather than of the region's length, and gate `compare`.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "../common/have_tool.hpp"
+#include "../common/run_command.hpp"
+#include "reports/report.hpp"
+
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+using ctrlbench::testing::CommandResult;
+
+CommandResult run(const std::string& args) {
+  return ctrlbench::testing::run_command(std::string(CTRLBENCH_EXE) + " " + args);
+}
+
+class CostCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "valgrind cannot run an AddressSanitizer build";
+#endif
+    if (!ctrlbench::testing::have_tool("valgrind")) GTEST_SKIP() << "valgrind is not installed";
+    dir_ = fs::temp_directory_path() / ("ctrlbench_cost_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  // The report of `ctrlbench cost ARGS -o NAME`.
+  ctrlbench::report::Report cost(const std::string& args, const std::string& name) {
+    const std::string path = (dir_ / name).string();
+    const CommandResult r = run("cost " + args + " -o " + path);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return ctrlbench::report::read_report(path);
+  }
+  fs::path dir_;
+};
+
+TEST_F(CostCli, CountsRepeatExactlyAndTheLoopCostsMoreThanItsController) {
+  const auto a = cost("pid tsm_smdo --steps 2000", "a.json");
+  const auto b = cost("pid tsm_smdo --steps 2000", "b.json");
+  ASSERT_EQ(a.runs.size(), 2u);
+  ASSERT_EQ(b.runs.size(), 2u);
+  for (std::size_t i = 0; i < a.runs.size(); ++i) {
+    const auto& ta = *a.runs[i].timing;
+    const auto& tb = *b.runs[i].timing;
+    EXPECT_EQ(a.runs[i].status, "ok");
+    EXPECT_GT(ta.instructions_per_step, 10.0) << a.runs[i].id;
+    EXPECT_GT(ta.loop_instructions_per_step, ta.instructions_per_step) << a.runs[i].id;
+    EXPECT_EQ(ta.instructions_per_step, tb.instructions_per_step) << a.runs[i].id;
+    EXPECT_EQ(ta.loop_instructions_per_step, tb.loop_instructions_per_step) << a.runs[i].id;
+  }
+  // TSM+SMDO does strictly more per step than PID (three fractional powers, the observer).
+  EXPECT_GT(a.runs[1].timing->instructions_per_step, 2 * a.runs[0].timing->instructions_per_step);
+}
+
+TEST_F(CostCli, ACountIsTheStepsNotTheRegionsSetUp) {
+  // Without the difference of two region lengths, reset() and the replay loop's set-up spread
+  // over 1000 steps would differ from the same spread over 8000. PID's step() does the same
+  // work every step. (A closed loop's count moves with the run's phase: what the reference
+  // and the plant do early in a step response differs from later; so it is not compared.)
+  const auto shorter = cost("pid --steps 1000", "short.json");
+  const auto longer = cost("pid --steps 8000", "long.json");
+  EXPECT_EQ(shorter.runs.at(0).timing->instructions_per_step, longer.runs.at(0).timing->instructions_per_step);
+}
+
+TEST_F(CostCli, CompareGatesOnTheCountsAndSaysSo) {
+  cost("pid --steps 2000", "base.json");
+  const std::string base = (dir_ / "base.json").string();
+  EXPECT_EQ(run("compare " + base + " " + base + " --only instructions").code, 0);
+  // A base 5 % cheaper than what was measured: the new report is 5 % more instructions.
+  nlohmann::json j;
+  std::ifstream(base) >> j;
+  for (auto& r : j.at("runs")) r["timing"]["loop_instructions_per_step"] = r["timing"]["loop_instructions_per_step"].get<double>() / 1.05;
+  const std::string cheaper = (dir_ / "cheaper.json").string();
+  std::ofstream(cheaper) << j.dump();
+  const CommandResult r = run("compare " + cheaper + " " + base + " --only instructions");
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("instructions per step (closed loop)"));
+  EXPECT_THAT(r.output, HasSubstr("REGRESSED: instruction count (exact)"));
+}
+
+TEST_F(CostCli, AnUnknownNameIsBadInput) {
+  const CommandResult r = run("cost no_such_thing");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.output, HasSubstr("no_such_thing is neither a suite (file or built-in) nor a registered controller"));
+}
+
+}  // namespace
