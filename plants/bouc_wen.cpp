@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <boost/numeric/odeint.hpp>
 
@@ -20,6 +21,15 @@ BoucWen::BoucWen(const BoucWenParams& p) : p_(p) {
   ad_ = p.alpha * p.d;
   bound_ = std::pow(ad_ / (p.beta + p.gamma), 1.0 / p.n);
   closed_form_ = p.n == 1.0;
+  // From h ≥ −h_sat, a rising input reaches 0 after at most q0 = log1p(c·h_sat/(α·d))/c
+  // (c = β − γ; h_sat/(α·d) when c = 0), then needs c·q > kExpm1IsMinusOneBeyond on the
+  // branch towards the bound (c = β + γ). The margins (1e-9 relative on h_sat, 1e-6 on q)
+  // cover the rounding of h near the bound and of these constants.
+  h_sat_ = bound_ * (1 + 1e-9);
+  const double c = p.beta - p.gamma;
+  const double q0 = c > 0 ? std::log1p(c * h_sat_ / ad_) / c : h_sat_ / ad_;
+  q_sat_ = closed_form_ ? (q0 + kExpm1IsMinusOneBeyond / (p.beta + p.gamma)) * (1 + 1e-6)
+                        : std::numeric_limits<double>::infinity();
 }
 
 double BoucWen::slope(double h, double direction) const noexcept {

@@ -46,6 +46,9 @@ class BoucWen {
   /// |h| ≤ bound() for any input, once |h(0)| ≤ bound(): (α·d/(β+γ))^(1/n).
   double bound() const noexcept { return bound_; }
   bool closed_form() const noexcept { return closed_form_; }
+  /// n = 1: an increment |Δu| beyond this (V) takes any |h| ≤ bound() to ±bound() within
+  /// 1 ulp of the exact result; rise() then returns ±bound() without the closed form.
+  double saturating_increment() const noexcept { return q_sat_; }
   const BoucWenParams& params() const noexcept { return p_; }
 
  private:
@@ -53,13 +56,23 @@ class BoucWen {
   BoucWenParams p_;
   double ad_;      // α·d
   double bound_;
+  double q_sat_;   // saturating_increment()
+  double h_sat_;   // |h| up to which q_sat_ holds: bound() with a margin for rounding
   bool closed_form_;
 };
 
 // dh/dq = α·d − β·h − γ·|h| for q ≥ 0 (increasing input, n = 1). On h < 0 the decay rate is
 // c = β − γ ≥ 0 and h rises through zero after q0 = log(1 − c·h/(α·d))/c; on h ≥ 0 it is
 // β + γ and h approaches the bound α·d/(β + γ).
+//
+// A sampled sliding mode moves u by about a megavolt a period: h then ends on the bound, in
+// exact arithmetic within bound·e^(−(β+γ)·(q − q0)) < bound·2^(−54) of α·d/(β+γ) (the
+// argument of kExpm1IsMinusOneBeyond), so bound() (that ratio rounded) is within 1 ulp of the
+// exact end, and is its rounding once the increment is well past the threshold. The closed
+// form's own roundings give a few ulp. The shortcut skips the crossing's logarithm and three
+// divisions on the loop's critical path.
 inline double BoucWen::rise(double h, double q) const noexcept {
+  if (q > q_sat_ && h >= -h_sat_) return bound_;
   if (h < 0.0) {
     const double c = p_.beta - p_.gamma;
     // h rises monotonically, so it has not crossed zero iff the end value is still negative;

@@ -127,6 +127,47 @@ TEST(BoucWen, CrossesZeroWhereTheNegativeBranchSaysSo) {
   }
 }
 
+TEST(BoucWen, ASaturatingIncrementEndsExactlyOnTheBound) {
+  // Beyond saturating_increment() the shortcut returns ±bound; checked against the closed
+  // form in long double (64-bit mantissa): within 1 ulp of the exact result at the threshold
+  // (there the exact end is bound·(1 − 2^(−54)) at most below α·d/(β+γ), which itself may lie
+  // up to half an ulp from its rounding), the same double far beyond it.
+  const BoucWen bw(kTable1);
+  // The constants as the plant holds them (rounded to double), the rest in long double.
+  const long double ad = kTable1.alpha * kTable1.d;
+  const long double cn = kTable1.beta - kTable1.gamma;
+  const long double cp = kTable1.beta + kTable1.gamma;
+  auto rise_ld = [&](long double h, long double q) {
+    if (h < 0) {
+      const long double q0 = std::log1p(-cn * h / ad) / cn;
+      if (q <= q0) return ad / cn - (ad / cn - h) * std::exp(-cn * q);
+      q -= q0;
+      h = 0;
+    }
+    return ad / cp - (ad / cp - h) * std::exp(-cp * q);
+  };
+  const double b = bw.bound(), q_sat = bw.saturating_increment();
+  EXPECT_GT(q_sat, kExpm1IsMinusOneBeyond / (kTable1.beta + kTable1.gamma));
+  EXPECT_LT(q_sat, 1e3);
+  for (double q : {q_sat * (1 + 1e-12), 1e3, 1.2e6, 1e12, std::numeric_limits<double>::infinity()}) {
+    for (double h : {-b, -0.5 * b, -1e-12, 0.0, 1e-12, 0.5 * b, b}) {
+      EXPECT_EQ(bw.jump(h, q), b) << "h " << h << " q " << q;
+      EXPECT_EQ(bw.jump(-h, -q), -b) << "h " << h << " q " << q;
+      if (!std::isfinite(q)) continue;
+      const long double exact = rise_ld(h, q);
+      if (q < 1e3) {
+        EXPECT_LE(std::abs(exact - b), std::nextafter(b, 1.0) - b) << "h " << h << " q " << q;
+      } else {
+        EXPECT_EQ(static_cast<double>(exact), b) << "h " << h << " q " << q;
+      }
+    }
+  }
+  // Just below the threshold nothing is skipped: from −bound the end is still short of it.
+  const double below = kExpm1IsMinusOneBeyond / (kTable1.beta + kTable1.gamma);
+  EXPECT_LT(bw.jump(-b, below), b);
+  EXPECT_NEAR(bw.jump(-b, below), bw.jump_odeint(-b, below), 1e-9 * b);
+}
+
 TEST(ExpRatios, Expm1IsExactlyMinusOneBeyondTheThreshold) {
   // The skip of exp_ratios.hpp is exact only if the libm agrees: −1 on and beyond 37.43
   // (densely near it, then log-uniformly to the largest double and at infinity) ...
