@@ -21,6 +21,10 @@ struct SimConfig {
   std::uint64_t seed = 0;        ///< seeds the sensor noise
   double divergence_bound_m = 1.0;  ///< |y| beyond this is divergence, like a non-finite state
   std::size_t input_samples = 0;   ///< keep up to this many controller inputs, spread over the run
+  /// The built-in controllers on the second-order plant run a loop instantiated for their own
+  /// types (bench/loop/closed_loop.hpp); true: the generic loop, calls through the interfaces,
+  /// as for plugins. The two give bit-identical traces.
+  bool generic_loop = false;
 };
 
 /// Runs one closed loop and returns its trace. Throws ConfigError for a bad SimConfig

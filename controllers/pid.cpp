@@ -31,21 +31,4 @@ void Pid::reset(const NominalModel& m, double Ts) {
   first_ = true;
 }
 
-double Pid::step(const Sample& x) noexcept {
-  const double e = x.r - x.y;
-  if (first_) {
-    e_prev_ = e;
-    first_ = false;
-  }
-  d_ = d_decay_ * d_ + d_gain_ * (e - e_prev_);
-  e_prev_ = e;
-  const double ff = (x.rddot + a1_ * x.rdot + a0_ * x.r) * b_inv_;  // 0 without feedforward
-  const double i_next = i_ + ki_ts_ * e;
-  const double u_free = p_.kp * e + i_next + d_ + ff;
-  // Conditional integration: integrate unless that drives a saturated output further.
-  const bool winding = p_.anti_windup && ((u_free > u_max_ && e > 0) || (u_free < u_min_ && e < 0));
-  if (!winding) i_ = i_next;
-  return std::clamp(p_.kp * e + i_ + d_ + ff, u_min_, u_max_);
-}
-
 }  // namespace ctrlbench

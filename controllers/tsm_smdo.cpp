@@ -43,42 +43,6 @@ void TsmSmdo::reset(const NominalModel& m, double Ts) {
   s_ = sigma_ = e_ = 0.0;
 }
 
-double TsmSmdo::step(const Sample& x) noexcept {
-  const double e0 = x.y - x.r;        // eq. (8)
-  const double e0dot = x.ydot - x.rdot;
-  i1_ += Ts_ * e0;
-  double e, edot, k0_term;
-  if (p_.as_printed) {
-    // eq. (9) as printed: e = ė01 + k0·e02 with ė01 = e0, ė02 = e01; eq. (12) without k0.
-    i2_ += Ts_ * i1_;
-    e = e0 + p_.k0 * i2_;
-    edot = e0dot + p_.k0 * i1_;
-    k0_term = 0.0;
-  } else {
-    e = e0 + p_.k0 * i1_;
-    edot = e0dot + p_.k0 * e0;
-    k0_term = p_.k0 * e0dot;
-  }
-  const TerminalPowers pw = terminal_powers(std::abs(e), p_.lambda, p_.delta, delta_pow_);
-  const double s = edot + p_.mu * std::copysign(pw.abs_pow_lambda, e);  // eq. (10)
-  const double ebar = pw.guarded_pow_lambda_m1 * edot;                  // eq. (14)
-  const double a = -a1_ * x.ydot - a0_ * x.y + k0_term + mu_lambda_ * ebar - x.rddot;
-  const double reach = p_.k1 * s + p_.k2 * reaching_power(s, p_.rho, rho_is_half_);
-  const double u = std::clamp((-a - reach - f_hat_) * b_inv_, u_min_, u_max_);  // eq. (22)
-
-  if (p_.observer) {
-    // eq. (15)–(21): σ = s + z, v = (D+ε)·sign(σ), ż = −A − b·u − v, v_eq low-passed.
-    const double sigma = s + z_;
-    const double v = sigma > 0 ? p_.d_eps : (sigma < 0 ? -p_.d_eps : 0.0);
-    z_ += Ts_ * (-a - b_ * u - v);
-    f_hat_ += filter_gain_ * (v - f_hat_);
-    sigma_ = sigma;
-  }
-  s_ = s;
-  e_ = e;
-  return u;
-}
-
 std::vector<std::string> TsmSmdo::probe_names() const {
   if (p_.observer) return {"s", "e_aux", "sigma", "f_hat"};
   return {"s", "e_aux"};

@@ -27,6 +27,18 @@ class SampledPlant {
     return v;
   }
   bool saturated() const noexcept { return actuator_.saturated(); }
+  /// measure() and apply() with `plant` standing for plant(), as its concrete type `P` (or
+  /// Plant): a loop that knows the type calls it directly (bench/loop/closed_loop.hpp).
+  template <class P>
+  Measurement measure_with(const P& plant) noexcept {
+    return sensor_.measure(plant.position(), plant.velocity());
+  }
+  template <class P>
+  double apply_with(P& plant, double u) noexcept {
+    const double v = actuator_.apply(u);
+    plant.advance(v);
+    return v;
+  }
 
   /// The plant's nominal model with the actuator's limits.
   NominalModel nominal() const;
