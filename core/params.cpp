@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -63,6 +65,24 @@ ParamSpec ParamSpec::choice(std::string name, std::string def, std::vector<std::
   s.choices = std::move(choices);
   s.description = std::move(description);
   return s;
+}
+
+std::string TuneRange::to_string() const {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict) on "[" + std::string.
+  std::string out(1, '[');
+  out += format_value(min);
+  out += ", ";
+  out += format_value(max);
+  out += scale == TuneScale::log ? "] log" : "] linear";
+  return out;
+}
+
+ParamSpec ParamSpec::tunable(double min, double max, TuneScale scale) && {
+  const bool ok = type == ParamType::number && min < max && range.contains(min) && range.contains(max) &&
+                  (scale == TuneScale::linear || min > 0);
+  if (!ok) throw std::logic_error("parameter " + name + ": bad tuning range " + TuneRange{min, max, scale}.to_string());
+  tune = TuneRange{min, max, scale};
+  return std::move(*this);
 }
 
 nlohmann::json ParamSpec::default_json() const {
@@ -221,6 +241,7 @@ std::string describe_params(const ParamSpecs& specs) {
     if (s.type == ParamType::number || s.type == ParamType::integer) {
       os << "  range " << s.range.to_string();
     }
+    if (s.tune) os << "  tune " << s.tune->to_string();
     os << "\n      " << s.description << "\n";
   }
   return os.str();

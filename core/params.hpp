@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,20 @@ struct Range {
 
 enum class ParamType { number, integer, boolean, choice };
 
+/// How a tuner moves along a parameter: in equal steps of the value (linear) or of its
+/// logarithm (log: a gain known only to a decade or so).
+enum class TuneScale { linear, log };
+
+/// The interval a tuner searches when a suite says `"tune": "declared"`: wider than any one
+/// plant's good values, narrower than the allowed range (which may reach 0 or infinity).
+struct TuneRange {
+  double min = 0.0;
+  double max = 0.0;
+  TuneScale scale = TuneScale::linear;
+  /// "[1, 100] log"
+  std::string to_string() const;
+};
+
 /// The declaration of one parameter.
 struct ParamSpec {
   std::string name;
@@ -47,6 +62,7 @@ struct ParamSpec {
   std::string unit;                    ///< SI unit, "" when dimensionless
   Range range;                         ///< allowed values of number and integer
   std::string description;             ///< one line
+  std::optional<TuneRange> tune;       ///< set for parameters a tuner may search (numbers only)
 
   static ParamSpec number(std::string name, double def, std::string unit, Range range,
                           std::string description);
@@ -54,6 +70,10 @@ struct ParamSpec {
   static ParamSpec boolean(std::string name, bool def, std::string description);
   static ParamSpec choice(std::string name, std::string def, std::vector<std::string> choices,
                           std::string description);
+
+  /// This spec, declared tunable over [min, max]. Throws std::logic_error for a range that is
+  /// empty, outside `range`, or log through 0 (a declaration is code, not user input).
+  ParamSpec tunable(double min, double max, TuneScale scale) &&;
 
   /// The default as JSON.
   nlohmann::json default_json() const;

@@ -96,5 +96,21 @@ TEST(Params, RequireInNamesTheBound) {
   EXPECT_THROW(require_in("x", std::numeric_limits<double>::infinity(), Range::any()), ConfigError);
 }
 
+TEST(Params, ATuningRangeIsDeclaredOnlyInsideTheAllowedOneAndListed) {
+  const ParamSpec kp = ParamSpec::number("kp", 1.0, "V/m", Range::non_negative(), "gain").tunable(1e2, 1e8, TuneScale::log);
+  ASSERT_TRUE(kp.tune.has_value());
+  EXPECT_EQ(kp.tune->to_string(), "[100, 1e+08] log");
+  EXPECT_THAT(describe_params({kp}), HasSubstr("tune [100, 1e+08] log"));
+  EXPECT_FALSE(specs()[0].tune.has_value());
+  auto bad = [](double lo, double hi, TuneScale s) {
+    return [=] { (void)ParamSpec::number("x", 1.0, "", Range::non_negative(), "x").tunable(lo, hi, s); };
+  };
+  EXPECT_THROW(bad(0, 1, TuneScale::log)(), std::logic_error);      // log through 0
+  EXPECT_THROW(bad(2, 1, TuneScale::linear)(), std::logic_error);   // empty
+  EXPECT_THROW(bad(-1, 1, TuneScale::linear)(), std::logic_error);  // outside [0, inf)
+  EXPECT_NO_THROW(bad(0, 1, TuneScale::linear)());
+  EXPECT_THROW((void)ParamSpec::boolean("b", false, "b").tunable(0, 1, TuneScale::linear), std::logic_error);
+}
+
 }  // namespace
 }  // namespace ctrlbench
