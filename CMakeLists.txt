@@ -19,6 +19,15 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
+# NLopt (Debian libnlopt-cxx-dev) for ctrlbench tune. Debian ships its C and C++ builds as two
+# packages with one config name, NLopt; either target serves nlopt.hpp, which is header-only
+# over the C API.
+find_package(NLopt 2.7 CONFIG REQUIRED)
+if(TARGET NLopt::nlopt_cxx)
+  set(CTRLBENCH_NLOPT NLopt::nlopt_cxx)
+else()
+  set(CTRLBENCH_NLOPT NLopt::nlopt)
+endif()
 
 # Warnings and sanitizers for every target of this project (not for imported ones).
 add_library(ctrlbench_options INTERFACE)
@@ -89,6 +98,7 @@ add_subdirectory(controllers)
 add_subdirectory(plugins)
 add_subdirectory(reports)
 add_subdirectory(bench)
+add_subdirectory(tune)
 
 include(cmake/install.cmake)
 

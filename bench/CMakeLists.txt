@@ -11,7 +11,7 @@ foreach(_f IN LISTS _suite_files)
 endforeach()
 configure_file(builtin_suites_data.hpp.in ${PROJECT_BINARY_DIR}/generated/bench/builtin_suites_data.hpp @ONLY)
 
-target_sources(ctrlbench_framework PRIVATE builtin_suites.cpp builtins.cpp hysteresis_loop.cpp metrics.cpp recorded_inputs.cpp timing.cpp
+target_sources(ctrlbench_framework PRIVATE builtin_suites.cpp builtins.cpp hysteresis_loop.cpp metric_names.cpp metrics.cpp recorded_inputs.cpp timing.cpp
   child_process.cpp cost/cost.cpp html_job.cpp preflight.cpp progress.cpp run_estimate.cpp runner.cpp shard.cpp simulate.cpp suite.cpp trace.cpp)
 # SHA-256 of a suite, for the identity of its shards.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)

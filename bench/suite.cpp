@@ -78,7 +78,11 @@ std::vector<ComponentSpec> components(const nlohmann::json& j, const char* key, 
     if (e.is_string()) {  // shorthand: just the name
       out.push_back({name_at(e.get<std::string>(), source, path), nlohmann::json::object(), "", nlohmann::json::object()});
     } else {
-      check_keys(e, {"name", "params", "label", "shortened"}, source, path);
+      // A controller's "tune" (what ctrlbench tune searches) and "tuning" (what it found) are
+      // read by tune/; a run uses the params.
+      std::vector<std::string> keys = {"name", "params", "label", "shortened"};
+      if (std::string(key) == "controllers") keys.insert(keys.end(), {"tune", "tuning"});
+      check_keys(e, keys, source, path);
       ComponentSpec c;
       c.name = name_at(string_at(e, "name", source, path, true), source, path + ".name");
       c.label = string_at(e, "label", source, path, false);
@@ -158,7 +162,8 @@ nlohmann::json effective_params(const ComponentSpec& spec, bool full) {
 }
 
 Suite parse_suite(const nlohmann::json& j, const std::string& source, const Registries& reg) {
-  check_keys(j, {"name", "description", "controllers", "plants", "references", "sim", "timing", "budget", "cases"},
+  check_keys(j, {"name", "description", "controllers", "plants", "references", "sim", "timing", "budget", "cases",
+                 "tuning"},
              source, "");
   Suite s;
   s.source = source;

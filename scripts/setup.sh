@@ -15,7 +15,7 @@ packages=(
   build-essential cmake
   libeigen3-dev nlohmann-json3-dev libboost-dev
   libbenchmark-dev googletest libgtest-dev libgmock-dev
-  libcli11-dev libssl-dev
+  libcli11-dev libssl-dev libnlopt-cxx-dev
   valgrind
   gnuplot-nox
 )

@@ -1,0 +1,137 @@
+#include "tune/evaluator.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "bench/simulate.hpp"
+#include "core/exception_text.hpp"
+
+namespace ctrlbench::tune {
+namespace {
+
+struct CaseOutcome {
+  bool ok = false;
+  std::string why;  // status and cause when not ok
+  Metrics metrics;
+};
+
+CaseOutcome run_case(const Suite& s, const Registries& reg, const ComponentSpec& cs, const TrainingCase& c,
+                     const nlohmann::json& controller_params) {
+  CaseOutcome out;
+  try {
+    auto plant = reg.plants.create(s.plants[c.plant].name, c.plant_params);
+    auto controller = reg.controllers.create(cs.name, controller_params);
+    auto reference = reg.references.create(s.references[c.reference].name, c.reference_params);
+    SimConfig sim;
+    sim.dt_s = s.sim.dt_s;
+    sim.duration_s = s.sim.duration_s;
+    sim.seed = c.seed;
+    // One trace row: the metrics see every step, nothing else is kept.
+    sim.decimation = static_cast<int>(std::clamp<long long>(c.steps, 1, 1'000'000'000));
+    MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, c.steps));
+    const Trace trace = simulate(*plant, *controller, *reference, sim, &metrics);
+    out.ok = !trace.diverged;
+    if (!out.ok) out.why = "diverged: " + trace.cause;
+    out.metrics = metrics.finish();
+  } catch (...) {  // a candidate a constructor refuses, a plugin's throw: infeasible, not fatal
+    out.ok = false;
+    out.why = "error: " + current_exception_text();
+  }
+  return out;
+}
+
+}  // namespace
+
+bool Evaluation::feasible() const {
+  return std::all_of(g.begin(), g.end(), [](double v) { return v <= 0; });
+}
+
+double Evaluation::violation() const {
+  double v = 0;
+  for (const double x : g) v += std::max(0.0, x);
+  return v;
+}
+
+bool Evaluation::less_violating_than(const Evaluation& other) const {
+  return failed != other.failed ? failed < other.failed : violation() < other.violation();
+}
+
+Evaluator::Evaluator(const Suite& suite, const Registries& registries, const TuningBlock& block,
+                     std::size_t controller, unsigned threads)
+    : suite_(suite), reg_(registries), block_(block), controller_(controller), threads_(std::max(1u, threads)),
+      cases_(training_cases(suite, registries, block, controller)) {}
+
+std::vector<std::string> Evaluator::constraint_names() const {
+  std::vector<std::string> names;
+  for (const auto& c : block_.constraints) names.push_back(c.name());
+  names.emplace_back("status ok");
+  return names;
+}
+
+Evaluation Evaluator::operator()(const nlohmann::json& params) const {
+  const ComponentSpec& cs = suite_.controllers[controller_];
+  nlohmann::json cp = effective_params(cs, block_.train_full);
+  for (const auto& [k, v] : params.items()) cp[k] = v;
+
+  std::vector<CaseOutcome> outcomes(cases_.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < cases_.size(); i = next++) outcomes[i] = run_case(suite_, reg_, cs, cases_[i], cp);
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<std::size_t>(threads_, cases_.size()); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  // Reduced in case order: the same sums whatever thread ran which case.
+  Evaluation e;
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    if (outcomes[i].ok) continue;
+    if (e.failed++ == 0) e.first_failure = cases_[i].id + ": " + outcomes[i].why;
+  }
+  for (const CostTerm& t : block_.cost) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      const auto it = outcomes[i].metrics.find(t.metric);
+      if (outcomes[i].ok && it == outcomes[i].metrics.end()) continue;  // the metric does not apply here
+      const double v = outcomes[i].ok ? it->second : NAN;
+      const double scale = t.scale_by_reference ? cases_[i].reference_range_m : t.scale;
+      sum += std::isfinite(v) ? v / scale : kUnmeasuredCost;
+      ++n;
+    }
+    if (n == 0) {
+      e.missing.push_back(t.metric);
+      continue;
+    }
+    e.cost += t.weight * sum / static_cast<double>(n);
+  }
+  for (const Constraint& c : block_.constraints) {
+    const double norm = c.bound != 0 ? std::abs(c.bound) : 1.0;
+    double g = -INFINITY, worst = c.upper ? -INFINITY : INFINITY;
+    for (const auto& o : outcomes) {
+      if (!o.ok) continue;  // the status constraint holds it
+      const auto it = o.metrics.find(c.metric);
+      if (it == o.metrics.end()) continue;
+      const double v = it->second;
+      if (!std::isfinite(v)) {
+        g = std::max(g, 1.0);
+        continue;
+      }
+      g = std::max(g, (c.upper ? v - c.bound : c.bound - v) / norm);
+      worst = c.upper ? std::max(worst, v) : std::min(worst, v);
+    }
+    if (g == -INFINITY) {  // no ok case has it: nothing to hold the candidate to
+      if (e.failed == 0) e.missing.push_back(c.metric);
+      g = 0;
+    }
+    e.g.push_back(g);
+    e.worst.push_back(std::isfinite(worst) ? worst : NAN);
+  }
+  e.g.push_back(kFailedCaseViolation * static_cast<double>(e.failed) / static_cast<double>(cases_.size()));
+  return e;
+}
+
+}  // namespace ctrlbench::tune

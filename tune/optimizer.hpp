@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// The NLopt driver: on the unit cube of a SearchSpace, a global stage (ISRES by default) and
+/// then a local one (COBYLA) from the best point found, the constraints given to NLopt as
+/// inequality constraints (g ≤ 0), never folded into the cost. The run makes exactly
+/// `budget` evaluations of the objective: points NLopt asks for twice are answered from
+/// memory and not counted, a stage that stops early hands its remaining evaluations to a
+/// restart of the last stage from the best point, and the budget's last evaluation ends the
+/// run. NLopt's random numbers are seeded from the block's seed before every stochastic stage.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tune/evaluator.hpp"
+
+namespace ctrlbench::tune {
+
+struct Point {
+  std::vector<double> z;  ///< coordinates in [0, 1]
+  Evaluation eval;
+  long long evaluation = 0;  ///< 1-based index of the evaluation that found it
+};
+
+struct StageRecord {
+  std::string algorithm;  ///< "GN_ISRES"
+  long long evaluations = 0;
+  std::string result;     ///< why NLopt stopped: "budget", "roundoff limited", "xtol reached", ...
+};
+
+struct OptimizerResult {
+  Point initial;                     ///< the start, evaluated first
+  std::optional<Point> best;         ///< the feasible point of least cost, if any was found
+  Point least_violating;             ///< of least Evaluation::violation(), first found on ties
+  long long evaluations = 0;
+  /// (evaluation, best feasible cost) each time the best feasible cost fell.
+  std::vector<std::pair<long long, double>> curve;
+  std::vector<StageRecord> stages;
+};
+
+using Objective = std::function<Evaluation(const std::vector<double>& z)>;
+/// Called after every evaluation; `improved` when it is the new best (or, while nothing is
+/// feasible, the new least violating).
+using OnEvaluation = std::function<void(const Point& point, bool improved, const OptimizerResult& so_far)>;
+
+/// Minimises `objective` over [0, 1]^dimension from `start`. Exceptions the objective throws
+/// end the run and propagate.
+OptimizerResult optimize(const std::vector<double>& start, const TuningBlock& block, const Objective& objective,
+                         const OnEvaluation& on_evaluation = {});
+
+}  // namespace ctrlbench::tune

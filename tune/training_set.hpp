@@ -1,0 +1,30 @@
+#pragma once
+/// @file
+/// The cases a controller is tuned on: the suite's cases of that controller, on the training
+/// references and plants, once per training seed. Held-out seeds never appear here.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tune/tuning_block.hpp"
+
+namespace ctrlbench::tune {
+
+struct TrainingCase {
+  std::string id;  ///< controller/plant/reference/seed, as a run names it
+  std::size_t plant = 0, reference = 0;
+  std::uint64_t seed = 0;
+  nlohmann::json plant_params, reference_params;  ///< resolved as a run resolves them
+  long long steps = 0;
+  double reference_range_m = 0.0;  ///< peak to peak of r over the evaluation window
+};
+
+/// The training cases of `suite.controllers[controller]`. Throws ConfigError when there is
+/// none, or when a cost term scales by the reference and a reference does not move.
+std::vector<TrainingCase> training_cases(const Suite& suite, const Registries& registries, const TuningBlock& block,
+                                         std::size_t controller);
+
+}  // namespace ctrlbench::tune

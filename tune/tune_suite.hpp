@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// `ctrlbench tune`'s engine: every controller entry that carries "tune" is tuned in turn by
+/// the same algorithm, seed, budget, cost and constraints on its own training cases, and the
+/// result is the input suite with the tuned parameters written in (labels kept), a `tuning`
+/// record per controller, and the held-out seeds as the suite's seeds, so that
+/// `ctrlbench run` of the output evaluates on cases the tuner never saw.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tune/optimizer.hpp"
+#include "tune/search_space.hpp"
+
+namespace ctrlbench::tune {
+
+struct TuneOptions {
+  std::vector<std::string> controllers;   ///< labels to tune; empty: every entry with "tune"
+  unsigned threads = 0;                   ///< simulation threads; 0: the cores
+  nlohmann::json tuning = nullptr;        ///< a tuning block in place of the suite's
+};
+
+struct ControllerOutcome {
+  std::size_t index = 0;  ///< in Suite::controllers
+  std::string label;
+  SearchSpace space{{}};
+  std::vector<std::string> constraint_names;
+  std::size_t training_cases = 0;
+  OptimizerResult result;
+  double wall_s = 0.0;
+  bool feasible() const { return result.best.has_value(); }
+  /// The best feasible point's parameters, or the least violating one's.
+  nlohmann::json params() const;
+};
+
+/// What a caller shows while a tuning runs (the command line: a line per improvement, a bar).
+class TuneObserver {
+ public:
+  virtual ~TuneObserver() = default;
+  virtual void begin(const std::string& label, std::size_t training_cases, long long budget) = 0;
+  virtual void evaluated(const ControllerOutcome& so_far, const Point& point, bool improved) = 0;
+  virtual void end(const ControllerOutcome& outcome) = 0;
+};
+
+struct TuneResult {
+  TuningBlock block;
+  std::vector<ControllerOutcome> controllers;
+  nlohmann::json suite;  ///< the tuned suite, ready to write
+};
+
+/// Validates everything first (ConfigError naming the field), then tunes.
+TuneResult tune_suite(const Suite& suite, const Registries& registries, const TuneOptions& options,
+                      TuneObserver& observer);
+
+}  // namespace ctrlbench::tune

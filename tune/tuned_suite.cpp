@@ -1,0 +1,85 @@
+#include "tune/tuned_suite.hpp"
+
+#include <cmath>
+
+namespace ctrlbench::tune {
+namespace {
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json point_json(const ControllerOutcome& o, const Point& p) {
+  nlohmann::json constraints = nlohmann::json::object();
+  for (std::size_t i = 0; i < o.constraint_names.size() && i < p.eval.g.size(); ++i) {
+    nlohmann::json c = {{"g", number_or_null(p.eval.g[i])}};
+    if (i < p.eval.worst.size()) c["value"] = number_or_null(p.eval.worst[i]);
+    constraints[o.constraint_names[i]] = std::move(c);
+  }
+  nlohmann::json j = {{"params", o.space.params(p.z)},
+                      {"evaluation", p.evaluation},
+                      {"cost", number_or_null(p.eval.cost)},
+                      {"feasible", p.eval.feasible()},
+                      {"constraints", std::move(constraints)},
+                      {"failed_cases", p.eval.failed}};
+  if (!p.eval.first_failure.empty()) j["first_failure"] = p.eval.first_failure;
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json tuning_record(const TuningBlock& b, const ControllerOutcome& o, unsigned threads) {
+  nlohmann::json stages = nlohmann::json::array();
+  for (const auto& s : o.result.stages) {
+    stages.push_back({{"algorithm", s.algorithm}, {"evaluations", s.evaluations}, {"result", s.result}});
+  }
+  nlohmann::json curve = nlohmann::json::array();
+  for (const auto& [evaluation, cost] : o.result.curve) curve.push_back({evaluation, cost});
+  nlohmann::json axes = nlohmann::json::object();
+  for (const auto& a : o.space.axes()) {
+    axes[a.name] = {{"min", a.min}, {"max", a.max}, {"scale", a.scale == TuneScale::log ? "log" : "linear"}};
+  }
+  nlohmann::json r = {{"algorithm", b.algorithm},
+                      {"stages", std::move(stages)},
+                      {"seed", b.seed},
+                      {"budget", b.budget},
+                      {"evaluations", o.result.evaluations},
+                      {"training_cases", o.training_cases},
+                      {"threads", threads},
+                      {"wall_s", o.wall_s},
+                      {"ranges", std::move(axes)},
+                      {"feasible", o.feasible()},
+                      {"initial", point_json(o, o.result.initial)},
+                      {"best_so_far", std::move(curve)}};
+  if (o.result.best) {
+    r["best"] = point_json(o, *o.result.best);
+  } else {
+    r["least_violating"] = point_json(o, o.result.least_violating);
+  }
+  return r;
+}
+
+nlohmann::json tuned_suite_json(const Suite& s, const TuningBlock& b, const std::vector<ControllerOutcome>& outcomes,
+                                unsigned threads) {
+  nlohmann::json out = s.as_given;
+  for (const auto& o : outcomes) {
+    nlohmann::json& entry = out["controllers"][o.index];
+    if (entry.is_string()) entry = {{"name", entry.get<std::string>()}};
+    if (o.feasible()) {
+      nlohmann::json params = entry.value("params", nlohmann::json::object());
+      const nlohmann::json tuned = o.params();
+      for (const auto& [k, v] : tuned.items()) params[k] = v;
+      entry["params"] = std::move(params);
+    }
+    entry["tuning"] = tuning_record(b, o, threads);
+  }
+  out["tuning"] = b.as_given;
+  nlohmann::json seeds = nlohmann::json::array();
+  for (const auto seed : b.train_seeds) seeds.push_back(seed);
+  out["tuning"]["train"]["seeds"] = std::move(seeds);
+  nlohmann::json holdout = nlohmann::json::array();
+  for (const auto seed : b.holdout_seeds) holdout.push_back(seed);
+  out["tuning"]["holdout"]["seeds"] = holdout;
+  out["sim"]["seeds"] = std::move(holdout);
+  return out;
+}
+
+}  // namespace ctrlbench::tune
