@@ -20,8 +20,8 @@ target_link_libraries(ctrlbench_framework PRIVATE OpenSSL::Crypto)
 # The command line: one file a subcommand (bench/cli/subcommands.cpp lists them); the engine
 # above knows nothing of it.
 add_executable(ctrlbench cli/main.cpp cli/subcommands.cpp cli/inputs.cpp cli/demo.cpp cli/run.cpp cli/merge.cpp
-  cli/reproduce.cpp cli/compare.cpp cli/cost.cpp cli/report.cpp cli/list.cpp)
-target_link_libraries(ctrlbench PRIVATE ctrlbench_framework CLI11::CLI11 ctrlbench_options)
+  cli/reproduce.cpp cli/compare.cpp cli/cost.cpp cli/report.cpp cli/list.cpp cli/tune.cpp)
+target_link_libraries(ctrlbench PRIVATE ctrlbench_framework ctrlbench_tune CLI11::CLI11 ctrlbench_options)
 
 if(CTRLBENCH_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

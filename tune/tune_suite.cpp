@@ -9,15 +9,18 @@
 namespace ctrlbench::tune {
 namespace {
 
-// The entry's own values of the tuned parameters, as coordinates: the first point evaluated,
-// so the result is never worse on the training cost than where it started, if that was feasible.
-std::vector<double> start_of(const Suite& s, const Registries& reg, const TuningBlock& b, std::size_t controller,
-                             const SearchSpace& space) {
-  const ComponentSpec& cs = s.controllers[controller];
+// The entry's own values of the tuned parameters (clamped into their ranges): the first point
+// evaluated, so the result is never worse on the training cost than where it started, if that
+// was feasible.
+void set_start(const Suite& s, const Registries& reg, const TuningBlock& b, ControllerOutcome& o) {
+  const ComponentSpec& cs = s.controllers[o.index];
   const ParamValues v = validate_params(reg.controllers.get(cs.name).specs, effective_params(cs, b.train_full), cs.name);
-  std::vector<double> z;
-  for (std::size_t i = 0; i < space.size(); ++i) z.push_back(space.coordinate(i, v.number(space.axes()[i].name)));
-  return z;
+  o.start_params = nlohmann::json::object();
+  for (std::size_t i = 0; i < o.space.size(); ++i) {
+    const Axis& a = o.space.axes()[i];
+    o.start.push_back(o.space.coordinate(i, v.number(a.name)));
+    o.start_params[a.name] = std::clamp(v.number(a.name), a.min, a.max);
+  }
 }
 
 std::vector<TunedController> selected(const Suite& s, const TuningBlock& b, const std::vector<std::string>& labels) {
@@ -38,8 +41,12 @@ std::vector<TunedController> selected(const Suite& s, const TuningBlock& b, cons
 
 }  // namespace
 
+nlohmann::json ControllerOutcome::params_at(const std::vector<double>& z) const {
+  return z == start ? start_params : space.params(z);
+}
+
 nlohmann::json ControllerOutcome::params() const {
-  return space.params(result.best ? result.best->z : result.least_violating.z);
+  return params_at(result.best ? result.best->z : result.least_violating.z);
 }
 
 TuneResult tune_suite(const Suite& s, const Registries& reg, const TuneOptions& opt, TuneObserver& observer) {
@@ -58,13 +65,13 @@ TuneResult tune_suite(const Suite& s, const Registries& reg, const TuneOptions& 
     o.space = SearchSpace(todo[k].axes);
     o.constraint_names = evaluators[k].constraint_names();
     o.training_cases = evaluators[k].cases().size();
+    set_start(s, reg, out.block, o);
     observer.begin(o.label, o.training_cases, out.block.budget);
     const auto t0 = std::chrono::steady_clock::now();
     const Evaluator& evaluate = evaluators[k];
     bool checked = false;
     o.result = optimize(
-        start_of(s, reg, out.block, o.index, o.space), out.block,
-        [&](const std::vector<double>& z) { return evaluate(o.space.params(z)); },
+        o.start, out.block, [&](const std::vector<double>& z) { return evaluate(o.params_at(z)); },
         [&](const Point& p, bool improved, const OptimizerResult& so_far) {
           // A metric of the cost or the constraints that no training case has is a mistake in
           // the block: known at the first evaluation whose cases all ran.

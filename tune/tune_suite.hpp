@@ -30,7 +30,11 @@ struct ControllerOutcome {
   std::size_t training_cases = 0;
   OptimizerResult result;
   double wall_s = 0.0;
+  std::vector<double> start;       ///< the entry's own values, as coordinates
+  nlohmann::json start_params;     ///< and as they are: what evaluating `start` runs
   bool feasible() const { return result.best.has_value(); }
+  /// The parameters at z: the entry's own at the start (not their round trip through z).
+  nlohmann::json params_at(const std::vector<double>& z) const;
   /// The best feasible point's parameters, or the least violating one's.
   nlohmann::json params() const;
 };

@@ -14,7 +14,7 @@ nlohmann::json point_json(const ControllerOutcome& o, const Point& p) {
     if (i < p.eval.worst.size()) c["value"] = number_or_null(p.eval.worst[i]);
     constraints[o.constraint_names[i]] = std::move(c);
   }
-  nlohmann::json j = {{"params", o.space.params(p.z)},
+  nlohmann::json j = {{"params", o.params_at(p.z)},
                       {"evaluation", p.evaluation},
                       {"cost", number_or_null(p.eval.cost)},
                       {"feasible", p.eval.feasible()},

@@ -47,5 +47,6 @@ void add_compare(CLI::App& sub, CliState& state);
 void add_cost(CLI::App& sub, CliState& state);
 void add_report(CLI::App& sub, CliState& state);
 void add_list(CLI::App& sub, CliState& state);
+void add_tune(CLI::App& sub, CliState& state);
 
 }  // namespace ctrlbench::cli

@@ -28,6 +28,11 @@ const std::vector<Subcommand>& subcommands() {
        "write a self-contained HTML comparison page of a report: tables, every controller's response, error "
        "and control signal per reference, the hysteresis loop, per-step timing (figures by gnuplot)",
        add_report},
+      {"tune",
+       "tune every controller of a suite with one optimizer (NLopt ISRES then COBYLA), budget, cost and "
+       "constraints on its training cases, and write the tuned suite, whose seeds are the held-out ones "
+       "(exit 1 when a tuning found nothing feasible)",
+       add_tune},
       {"list", "list registered controllers, plants, references and built-in suites", add_list},
   };
   return table;
