@@ -3,6 +3,7 @@
 #include "reports/figure.hpp"
 #include "reports/run_table.hpp"
 #include "reports/timing_cdf.hpp"
+#include "reports/tuning_figure.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -269,6 +270,32 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
     draw_svg(timing_cdf(timed, colour_of, budget), fig / "timing_cdf.svg");
     body << "<section><h2>Per-step compute time</h2><p>" << html_escape(timing_cdf_caption(timed, budget))
          << "</p><figure><img src=\"fig/timing_cdf.svg\" alt=\"per-step timing\"></figure></section>\n";
+  }
+
+  // A tuned suite (ctrlbench tune): how each tuning converged, and what it changed.
+  if (const std::vector<TunedRow> tuned = tuned_rows(r.suite); !tuned.empty()) {
+    body << "<section><h2>Tuning</h2>\n";
+    const Figure convergence = convergence_figure(r.suite, colour_of);
+    if (!convergence.series.empty()) {
+      draw_svg(convergence, fig / "tuning_convergence.svg");
+      body << "<figure><img src=\"fig/tuning_convergence.svg\" alt=\"tuning convergence\"></figure>\n";
+    }
+    body << "<table><tr><th>controller</th><th>tuned</th><th>training cost</th><th>start</th>"
+         << "<th>training cost</th><th>evaluations</th><th>wall time</th></tr>\n";
+    auto cost_text = [](double cost, bool feasible) {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%.4g", cost);
+      return std::isnan(cost) ? std::string("none feasible") : std::string(buf) + (feasible ? "" : " (infeasible)");
+    };
+    for (const TunedRow& t : tuned) {
+      char wall[32];
+      std::snprintf(wall, sizeof wall, "%.1f s", t.wall_s);
+      body << "<tr><td>" << html_escape(t.controller) << "</td><td style=\"text-align:left\">" << html_escape(t.params)
+           << "</td><td>" << cost_text(t.cost, t.feasible) << "</td><td style=\"text-align:left\">"
+           << html_escape(t.start_params) << "</td><td>" << cost_text(t.start_cost, t.start_feasible) << "</td><td>"
+           << t.evaluations << " of " << t.budget << "</td><td>" << wall << "</td></tr>\n";
+    }
+    body << "</table></section>\n";
   }
 
   // The gains behind every row: each controller's parameters as its first run resolved them.
