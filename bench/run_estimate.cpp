@@ -18,6 +18,9 @@ namespace {
 // the peak RSS of `ctrlbench run` (getrusage) rounded up.
 constexpr double kBaseBytes = 16e6;             // the process, its libraries, the suite (8.5 MB measured)
 constexpr double kReportBytesPerRun = 64e3;     // a run in the report, its JSON tree and text (47 kB measured)
+// A Monte Carlo sample in the report: some 30 values (metrics, drawn parameters), each a double,
+// a JSON node and its text; an upper guess, not measured.
+constexpr double kReportBytesPerSample = 4e3;
 constexpr double kCsvBytesPerValue = 25;        // "%.17g" and a comma
 constexpr double kTraceColumns = 4;             // t, r, y, u besides the probes
 constexpr double kProbesGuess = 8;              // TSM+SMDO has 4
@@ -76,6 +79,9 @@ RunEstimate estimate_run(const Suite& s, const std::vector<Case>& cases, const R
   const unsigned threads = worker_threads(opt, cases.size());
   const double batch = static_cast<double>(std::min(batch_size(threads), cases.size()));
   e.memory_bytes = kBaseBytes + threads * in_flight + batch * held + static_cast<double>(cases.size()) * kReportBytesPerRun;
+  if (s.uncertainty) {
+    e.memory_bytes += static_cast<double>(cases.size()) * static_cast<double>(s.uncertainty->samples) * kReportBytesPerSample;
+  }
   return e;
 }
 

@@ -7,11 +7,13 @@
 #include <cstring>
 #include <type_traits>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <thread>
 
 #include "bench/child_process.hpp"
+#include "bench/montecarlo/uncertainty.hpp"
 #include "bench/simulate.hpp"
 #include "core/atomic_file.hpp"
 #include "core/exception_text.hpp"
@@ -35,6 +37,82 @@ struct CaseOutput {
 template <class R>
 nlohmann::json resolved(const R& registry, const std::string& name, const nlohmann::json& params) {
   return validate_params(registry.get(name).specs, params, name).to_json();
+}
+
+// One closed loop into `run`'s status, metrics, frequency response, steps and wall time (the
+// last two added up, for the samples of a Monte Carlo case).
+Trace simulate_into(report::Run& run, SampledPlant& plant, Controller& controller, const Reference& reference,
+                    const SimConfig& sim, long long steps) {
+  MetricsAccumulator metrics(metrics_config(reference, sim.dt_s, steps));
+  const auto t0 = std::chrono::steady_clock::now();
+  Trace trace = simulate(plant, controller, reference, sim, &metrics);
+  run.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  run.steps += trace.steps;
+  run.status = trace.diverged ? "diverged" : "ok";
+  run.diverged_at_s = trace.diverged_at_s;
+  run.cause = trace.cause;
+  run.metrics = metrics.finish();
+  run.frequency_response = metrics.frequency_response();
+  return trace;
+}
+
+// The samples of a Monte Carlo case: sample i's plant drawn for i (the same for every
+// controller), its noise keyed by (i, case seed), the controller built for the nominal plant.
+// Sample 0 gives the run its trace, inputs for timing and frequency response.
+Trace run_samples(report::Run& run, const Suite& s, const Case& c, const Registries& reg, const nlohmann::json& cp,
+                  const nlohmann::json& pp, const Reference& reference, const SimConfig& nominal_sim) {
+  const Uncertainty& u = *s.uncertainty;
+  const ComponentSpec& cs = s.controllers[c.controller];
+  const ComponentSpec& ps = s.plants[c.plant];
+  const ParamSpecs& specs = reg.plants.get(ps.name).specs;
+  const nlohmann::json& nominal = run.params.at("plant");
+  report::SampleSet set;
+  set.seed = u.seed;
+  set.status.reserve(u.samples);
+  const long long steps = step_count(nominal_sim, reference);
+  Trace first;
+  std::size_t ok = 0;
+  for (std::size_t i = 0; i < u.samples; ++i) {
+    report::Run one;
+    try {
+      nlohmann::json drawn_params = pp;
+      for (const auto& [name, value] : draw_plant(u, specs, nominal, i)) {
+        drawn_params[name] = value;
+        set.drawn[name].resize(u.samples, std::numeric_limits<double>::quiet_NaN());
+        set.drawn[name][i] = value;
+      }
+      auto plant = reg.plants.create(ps.name, drawn_params);
+      auto controller = reg.controllers.create(cs.name, cp);
+      SimConfig sim = nominal_sim;
+      sim.seed = noise_seed(u, c.seed, i);
+      if (i > 0) sim.input_samples = 0;  // timing replays sample 0's inputs
+      Trace trace = simulate_into(one, *plant, *controller, reference, sim, steps);
+      if (i == 0) {
+        first = std::move(trace);
+        run.diverged_at_s = one.diverged_at_s;
+        run.cause = one.cause;
+        run.frequency_response = one.frequency_response;
+        run.integrator = plant->plant().integrator();
+      }
+    } catch (...) {  // a drawn plant its factory refuses, a plugin's exception: this sample's error
+      one.status = "error";
+      if (run.error.empty()) run.error = "sample " + std::to_string(i) + ": " + current_exception_text();
+    }
+    run.steps += one.steps;
+    run.wall_s += one.wall_s;
+    ok += one.status == "ok";
+    if (run.status.empty() || (run.status != "ok" && one.status == "ok")) run.status = one.status;
+    set.status.push_back(one.status);
+    for (const auto& [name, value] : one.metrics) {
+      set.metrics[name].resize(u.samples, std::numeric_limits<double>::quiet_NaN());
+      set.metrics[name][i] = value;
+    }
+  }
+  // With some sample ok the run is ok: its metrics are the ok samples' and failure_rate says
+  // how many were not; with none, it has the status of its first sample.
+  if (ok == 0) run.status = set.status.front();
+  run.samples = std::move(set);
+  return first;
 }
 
 CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const RunOptions& opt) {
@@ -69,17 +147,14 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     const long long steps = step_count(sim, *reference);
     sim.decimation = trace_decimation(steps, s.sim.decimation);
     sim.input_samples = opt.timing ? s.timing.samples : 0;
-    MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, steps));
 
-    const auto t0 = std::chrono::steady_clock::now();
-    Trace trace = simulate(*plant, *controller, *reference, sim, &metrics);
-    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    run.steps = trace.steps;
-    run.status = trace.diverged ? "diverged" : "ok";
-    run.diverged_at_s = trace.diverged_at_s;
-    run.cause = trace.cause;
-    run.metrics = metrics.finish();
-    run.frequency_response = metrics.frequency_response();
+    Trace trace;
+    if (s.uncertainty) {
+      sim.controller_model = plant->nominal();
+      trace = run_samples(run, s, c, reg, cp, pp, *reference, sim);
+    } else {
+      trace = simulate_into(run, *plant, *controller, *reference, sim, steps);
+    }
 
     if (!opt.traces_dir.empty()) {
       const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (report::file_stem(c.id) + ".csv");
@@ -258,6 +333,7 @@ report::Report run_cases(const Suite& s, const std::vector<Case>& cases, const R
   }
   progress.finish();
 
+  report::summarize_samples(r);
   r.context.update(report::build_context());
   // Where each run was timed: a merge of shards from several hosts keeps it per run.
   for (auto& run : r.runs) {

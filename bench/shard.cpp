@@ -65,10 +65,13 @@ std::vector<long long> work_steps(const Suite& s, const std::vector<Case>& cases
   SimConfig sim;
   sim.dt_s = s.sim.dt_s;
   sim.duration_s = s.sim.duration_s;
+  // A Monte Carlo case simulates every sample (kMaxStepsPerCase × kMaxSamples fits in 64 bits).
+  const auto samples = static_cast<long long>(s.uncertainty ? s.uncertainty->samples : 1);
   for (const Case& c : cases) {
     const ComponentSpec& rs = s.references[c.reference];
     try {
-      steps.push_back(std::max(1LL, step_count(sim, *reg.references.create(rs.name, effective_params(rs, full)))));
+      steps.push_back(samples *
+                      std::max(1LL, step_count(sim, *reg.references.create(rs.name, effective_params(rs, full)))));
     } catch (...) {  // the run reports it (whatever was thrown); here it only weighs nothing
       steps.push_back(1);
     }

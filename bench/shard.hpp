@@ -28,8 +28,8 @@ inline constexpr std::size_t kMaxShards = 100000;
 /// Parses "I/N" (decimal, 0 ≤ I < N ≤ kMaxShards). Throws ConfigError naming `text`.
 ShardSpec parse_shard_spec(const std::string& text);
 
-/// The number of control periods each case asks for (a case that cannot be configured counts
-/// one step: it fails at once when run).
+/// The number of control periods each case asks for, all its Monte Carlo samples together (a
+/// case that cannot be configured counts one step a sample: it fails at once when run).
 std::vector<long long> work_steps(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
                                   bool full);
 

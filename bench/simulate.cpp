@@ -57,7 +57,7 @@ Trace simulate(SampledPlant& plant, Controller& controller, const Reference& ref
   require_in("sim.divergence_bound_m", c.divergence_bound_m, Range::positive(), "m");
 
   plant.reset(c.dt_s, c.seed);
-  const NominalModel model = plant.nominal();
+  const NominalModel model = c.controller_model ? *c.controller_model : plant.nominal();
   controller.reset(model, c.dt_s);
 
   Trace tr;

@@ -5,6 +5,7 @@
 /// plant is advanced by Ts. One case, one thread; nothing is allocated inside the loop.
 
 #include <cstdint>
+#include <optional>
 
 #include "bench/metrics.hpp"
 #include "bench/trace.hpp"
@@ -25,6 +26,9 @@ struct SimConfig {
   /// types (bench/loop/closed_loop.hpp); true: the generic loop, calls through the interfaces,
   /// as for plugins. The two give bit-identical traces.
   bool generic_loop = false;
+  /// The model the controller is given; none: the plant's own. A Monte Carlo sample gives the
+  /// nominal plant's, so that the controller does not see the drawn one.
+  std::optional<NominalModel> controller_model;
 };
 
 /// Runs one closed loop and returns its trace. Throws ConfigError for a bad SimConfig

@@ -151,6 +151,36 @@ void check_step_counts(const Suite& s, const Registries& reg) {
   }
 }
 
+// The uncertainty block, checked against every plant's declaration and its nominal values
+// (shortened and full), and the report's size bounded by cases × samples.
+Uncertainty uncertainty_of(const Suite& s, const nlohmann::json& j, const Registries& reg) {
+  try {
+    for (const bool full : {false, true}) {
+      std::vector<const ParamSpecs*> specs;
+      std::vector<nlohmann::json> nominal;
+      for (const ComponentSpec& p : s.plants) {
+        const auto& entry = reg.plants.get(p.name);
+        specs.push_back(&entry.specs);
+        nominal.push_back(validate_params(entry.specs, effective_params(p, full), p.name).to_json());
+      }
+      Uncertainty u = parse_uncertainty(j, specs, nominal);
+      if (!full) continue;
+      const std::size_t triples = s.cases.empty() ? s.controllers.size() * s.plants.size() * s.references.size()
+                                                  : s.cases.size();
+      const double runs = static_cast<double>(triples * s.sim.seeds.size()) * static_cast<double>(u.samples);
+      if (runs > static_cast<double>(kMaxSampleRuns)) {
+        throw ConfigError("uncertainty.samples: " + std::to_string(u.samples) + " samples of " +
+                          std::to_string(triples * s.sim.seeds.size()) + " cases are " + std::to_string(static_cast<long long>(runs)) +
+                          " sample runs, more than the " + std::to_string(kMaxSampleRuns) + " a report may hold");
+      }
+      return u;
+    }
+  } catch (const ConfigError& e) {
+    throw ConfigError(s.source + ": " + e.what());
+  }
+  return {};
+}
+
 }  // namespace
 
 nlohmann::json effective_params(const ComponentSpec& spec, bool full) {
@@ -163,7 +193,7 @@ nlohmann::json effective_params(const ComponentSpec& spec, bool full) {
 
 Suite parse_suite(const nlohmann::json& j, const std::string& source, const Registries& reg) {
   check_keys(j, {"name", "description", "controllers", "plants", "references", "sim", "timing", "budget", "cases",
-                 "tuning"},
+                 "tuning", "uncertainty"},
              source, "");
   Suite s;
   s.source = source;
@@ -244,6 +274,7 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
     }
     if (s.cases.empty()) fail(source, "cases", "empty list: nothing to run");
   }
+  if (j.contains("uncertainty")) s.uncertainty = uncertainty_of(s, j.at("uncertainty"), reg);
   return s;
 }
 

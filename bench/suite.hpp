@@ -5,12 +5,14 @@
 /// names the file, the key and what was expected.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "bench/builtins.hpp"
+#include "bench/montecarlo/uncertainty.hpp"
 #include "bench/timing.hpp"
 
 namespace ctrlbench {
@@ -46,6 +48,9 @@ struct Suite {
     std::size_t controller, plant, reference;
   };
   std::vector<Triple> cases;  ///< explicit cases; empty: the cross product
+  /// Monte Carlo over plant uncertainty: every case runs `samples` drawn plants (none: one
+  /// run of the nominal plant, as before schema version 2).
+  std::optional<Uncertainty> uncertainty;
   nlohmann::json as_given;    ///< the JSON as read, for the report
 };
 

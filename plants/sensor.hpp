@@ -5,9 +5,11 @@
 /// the measured position. All off by default: the paper's ideal sensor.
 
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
+
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/normal_distribution.hpp>
 
 #include "core/params.hpp"
 
@@ -51,8 +53,10 @@ class Sensor {
   SensorConfig c_;
   bool ideal_ = true;
   double Ts_ = 0.0;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  // Boost.Random: std::normal_distribution's numbers differ between standard libraries, and a
+  // suite must give the same numbers with each.
+  boost::random::mt19937_64 rng_;
+  boost::random::normal_distribution<double> normal_{0.0, 1.0};
   std::vector<Measurement> line_;  // ring buffer of delay_samples + 1 true readings
   std::size_t head_ = 0;
   bool first_ = true;

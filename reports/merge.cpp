@@ -110,6 +110,9 @@ Report merge_shards(const std::vector<ShardInput>& shards) {
     out.suite["as_run"].erase("threads");
   }
   for (const Run* run : runs) out.runs.push_back(*run);
+  // Pairs span shards (a shard pairs only its own runs): recomputed from the samples, with
+  // every aggregate, as one process computes them.
+  summarize_samples(out);
   return out;
 }
 

@@ -2,7 +2,8 @@
 /// @file
 /// Merging shard reports (`ctrlbench run --shard I/N`, bench/shard.hpp) into the report one
 /// process would have written: the runs in the suite's order, their metrics as the shards
-/// computed them (bit for bit: a double survives its JSON round trip). Timing stays as
+/// computed them (bit for bit: a double survives its JSON round trip), Monte Carlo aggregates
+/// and pairs recomputed from the samples as one process computes them. Timing stays as
 /// measured where each shard ran; each run's timing names its host.
 
 #include <ostream>

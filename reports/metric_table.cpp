@@ -68,6 +68,8 @@ constexpr std::array kTable{
                "stepped sine: -3 dB frequency of the closed loop y/r"},
     MetricInfo{"peak_gain_db", "dB", Direction::lower, kRel, kOther, "peak gain dB", 1.0, "%.3g",
                "stepped sine: largest closed-loop gain |y/r|"},
+    MetricInfo{"failure_rate", "1", Direction::lower, 0.0, 0.0, "fail %", 100.0, "%.3g",
+               "Monte Carlo: share of the samples whose status is not ok"},
 };
 
 constexpr std::array<std::string_view, 6> kDirectionNames{"lower", "higher", "abs_lower", "two_sided",

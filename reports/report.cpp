@@ -107,6 +107,7 @@ nlohmann::json to_json(const Run& run) {
   if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
   if (!run.cause.empty()) j["cause"] = run.cause;
   if (run.timing) j["timing"] = to_json(*run.timing);
+  if (run.samples) j["samples"] = to_json(*run.samples);
   if (!run.frequency_response.empty()) {
     nlohmann::json f_hz = nlohmann::json::array(), gain = nlohmann::json::array(), phase = nlohmann::json::array();
     for (const FrequencyPoint& p : run.frequency_response) {
@@ -146,6 +147,7 @@ Run run_from_json(const nlohmann::json& rj) {
   run.wall_s = rj.at("sim").at("wall_s").get<double>();
   run.diverged_at_s = rj.value("diverged_at_s", 0.0);
   run.cause = rj.value("cause", std::string());
+  if (rj.contains("samples")) run.samples = samples_from_json(rj.at("samples"));
   return run;
 }
 
@@ -155,6 +157,11 @@ nlohmann::json to_json(const Report& r) {
   nlohmann::json j = {{"schema", kSchema}, {"schema_version", kSchemaVersion}, {"context", r.context},
                       {"suite", r.suite},  {"runs", runs}};
   if (!r.shard.is_null()) j["shard"] = r.shard;
+  if (!r.pairs.empty()) {
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const PairVerdict& p : r.pairs) pairs.push_back(to_json(p));
+    j["pairs"] = pairs;
+  }
   return j;
 }
 
@@ -197,6 +204,20 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
       }
     }
     r.shard = j.value("shard", nlohmann::json());
+    if (j.contains("pairs")) {
+      const nlohmann::json& pairs = j.at("pairs");
+      if (!pairs.is_array()) throw std::runtime_error(source + ": pairs: expected a list");
+      for (const auto& p : pairs) {
+        try {
+          r.pairs.push_back(pair_from_json(p));
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(source + ": pairs[" + std::to_string(r.pairs.size()) + "]: " + e.what());
+        }
+        for (const std::string* id : {&r.pairs.back().a, &r.pairs.back().b}) {
+          if (!ids.count(*id)) throw std::runtime_error(source + ": pairs[" + std::to_string(r.pairs.size() - 1) + "]: no run " + *id);
+        }
+      }
+    }
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(source + ": malformed report: " + e.what());
@@ -232,7 +253,17 @@ std::string format_metric(const Run& run, std::string_view key, const char* miss
   if (it == run.metrics.end() || !std::isfinite(it->second)) return missing;
   char buf[48];
   std::snprintf(buf, sizeof buf, info.format, it->second * info.scale);
-  return buf;
+  std::string out = buf;
+  // A Monte Carlo run's metric is a mean: shown with the half-width of its 95 % interval.
+  if (run.samples) {
+    const auto agg = run.samples->aggregates.find(std::string(key));
+    if (agg != run.samples->aggregates.end() && std::isfinite(agg->second.mean_ci.lo) && std::isfinite(agg->second.mean_ci.hi)) {
+      std::snprintf(buf, sizeof buf, info.format, 0.5 * (agg->second.mean_ci.hi - agg->second.mean_ci.lo) * info.scale);
+      out += " ±";
+      out += buf;
+    }
+  }
+  return out;
 }
 
 std::string file_stem(const std::string& id) {

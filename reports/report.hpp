@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// The report model and its JSON form (schema "ctrlbench-report", version 1). Reports know
-/// this model, not the simulation that filled it.
+/// The report model and its JSON form (schema "ctrlbench-report", version 2: version 1 and
+/// a run's Monte Carlo samples and the pairs between controllers, docs/report-schema.md).
+/// Reports know this model, not the simulation that filled it.
 
 #include <array>
 #include <cstdint>
@@ -17,13 +18,15 @@
 #include "core/frequency_point.hpp"
 #include "core/step_histogram.hpp"
 #include "reports/metric_table.hpp"
+#include "reports/monte_carlo.hpp"
 
 namespace ctrlbench::report {
 
 inline constexpr const char* kSchema = "ctrlbench-report";
-inline constexpr int kSchemaVersion = 1;  ///< the version this ctrlbench writes
-/// Every version this ctrlbench reads: a newer version goes here with what reads it.
-inline constexpr std::array<int, 1> kKnownSchemaVersions{1};
+inline constexpr int kSchemaVersion = 2;  ///< the version this ctrlbench writes
+/// Every version this ctrlbench reads: a newer version goes here with what reads it. Version 1
+/// is version 2 without samples and pairs.
+inline constexpr std::array<int, 2> kKnownSchemaVersions{1, 2};
 
 /// Per-step compute time of one run's controller, ns (design.md §8).
 struct Timing {
@@ -65,6 +68,9 @@ struct Run {
   double wall_s = 0;
   double diverged_at_s = 0;
   std::string cause;       ///< for status diverged: why ("controller output not finite", ...)
+  /// Monte Carlo: the samples (metrics above are then their means; trace, frequency response
+  /// and timing are sample 0's). Absent for a run of the nominal plant alone.
+  std::optional<SampleSet> samples;
 };
 
 struct Report {
@@ -72,6 +78,7 @@ struct Report {
   nlohmann::json suite;    ///< as run
   std::vector<Run> runs;
   nlohmann::json shard;    ///< null, or which shard of which suite this is (bench/shard.hpp)
+  std::vector<PairVerdict> pairs;  ///< Monte Carlo: controllers against each other (reports/monte_carlo.hpp)
 };
 
 nlohmann::json to_json(const Report& r);
@@ -92,7 +99,8 @@ std::string reference_label(const Run& run);
 /// The id without the reference: what tells the rows of one reference apart.
 std::string row_label(const Run& run);
 /// A metric of `run` scaled and formatted as the metric table says, or `missing` where it
-/// does not apply or has no value: the cells of the summary and of the HTML tables.
+/// does not apply or has no value: the cells of the summary and of the HTML tables. A Monte
+/// Carlo run's mean is followed by "±" and the half-width of its 95 % interval.
 std::string format_metric(const Run& run, std::string_view key, const char* missing = "-");
 
 /// "tsm_smdo/li2014/step_1um" → "tsm_smdo__li2014__step_1um": a file name. Characters other

@@ -9,12 +9,12 @@ namespace {
 
 // The order of the columns, and the only metrics a table shows: the rest (integrals, where
 // the largest error fell) are in the JSON for who wants them.
-constexpr std::array<std::string_view, 21> kColumns{
+constexpr std::array<std::string_view, 22> kColumns{
     "settling_time_s", "settling_time_band_s", "stair_settling_time_mean_s", "overshoot_pct",
     "stair_overshoot_max_pct", "stairs_settled", "rmse_m", "max_abs_error_m", "post_rise_max_abs_error_m",
     "scan_rmse_m", "scan_max_abs_error_m", "hold_noise_rms_m", "hold_noise_pp_m", "bandwidth_hz", "peak_gain_db",
     "steady_state_error_m", "u_max_abs_v", "u_rms_v", "u_total_variation_v_per_s", "saturation_fraction",
-    "within_half_stair_fraction"};
+    "within_half_stair_fraction", "failure_rate"};
 
 }  // namespace
 

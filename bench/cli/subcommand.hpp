@@ -48,5 +48,6 @@ void add_cost(CLI::App& sub, CliState& state);
 void add_report(CLI::App& sub, CliState& state);
 void add_list(CLI::App& sub, CliState& state);
 void add_tune(CLI::App& sub, CliState& state);
+void add_export(CLI::App& sub, CliState& state);
 
 }  // namespace ctrlbench::cli

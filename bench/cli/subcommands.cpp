@@ -33,6 +33,10 @@ const std::vector<Subcommand>& subcommands() {
        "constraints on its training cases, and write the tuned suite, whose seeds are the held-out ones "
        "(exit 1 when a tuning found nothing feasible)",
        add_tune},
+      {"export",
+       "write a report as a tidy CSV, one row per run and Monte Carlo sample (ids, drawn parameters, metrics), "
+       "for pandas, R or a spreadsheet",
+       add_export},
       {"list", "list registered controllers, plants, references and built-in suites", add_list},
   };
   return table;

@@ -54,7 +54,7 @@ TEST(Report, RoundTripsThroughJson) {
   const Report r = sample();
   const nlohmann::json j = to_json(r);
   EXPECT_EQ(j.at("schema"), "ctrlbench-report");
-  EXPECT_EQ(j.at("schema_version"), 1);
+  EXPECT_EQ(j.at("schema_version"), 2);
   for (const char* key : {"date", "host", "cpu", "cores", "compiler", "flags", "build_type", "ctrlbench_version", "git_sha"}) {
     EXPECT_TRUE(j.at("context").contains(key)) << key;
   }
@@ -101,13 +101,15 @@ TEST(Report, AHistogramOfAnotherLayoutIsRefusedNotRedrawn) {
 
 TEST(Report, SchemaVersionIsCheckedOnRead) {
   nlohmann::json j = to_json(sample());
-  j["schema_version"] = 2;
+  j["schema_version"] = 3;
   try {
     from_json(j, "new.json");
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("new.json: schema_version 2; this ctrlbench reads the integer versions 1"));
+    EXPECT_THAT(e.what(), HasSubstr("new.json: schema_version 3; this ctrlbench reads the integer versions 1, 2"));
   }
+  j["schema_version"] = 1;  // version 1 is version 2 without samples and pairs: still read
+  EXPECT_EQ(from_json(j, "old.json").runs.size(), sample().runs.size());
   EXPECT_THROW(from_json(nlohmann::json{{"schema", "other"}}, "x.json"), std::runtime_error);
   j = to_json(sample());
   j["runs"][0].erase("status");
