@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "reports/json_number.hpp"
 #include "reports/metric_table.hpp"
 #include "reports/report.hpp"
 
@@ -11,10 +12,6 @@ namespace ctrlbench::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// NaN has no JSON form: null, read back as NaN (as in the rest of the report).
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-double number(const nlohmann::json& j) { return j.is_null() ? kNaN : j.get<double>(); }
 
 nlohmann::json numbers(const std::vector<double>& v) {
   nlohmann::json a = nlohmann::json::array();

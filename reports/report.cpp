@@ -16,15 +16,10 @@
 #include "core/atomic_file.hpp"
 #include "core/json_file.hpp"
 #include "core/text_checks.hpp"
+#include "reports/json_number.hpp"
 
 namespace ctrlbench::report {
 namespace {
-
-// NaN and infinities have no JSON form: written as null, read back as NaN.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-double number(const nlohmann::json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-}
 
 // {"first_edge_ns", "bins_per_decade", "counts"}: the layout is fixed (core/step_histogram.hpp),
 // and a report with another one is refused rather than drawn wrong.
