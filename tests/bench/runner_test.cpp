@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/scratch_dir.hpp"
 #include "bench/runner.hpp"
 #include "test_controllers.hpp"
 
@@ -116,9 +117,8 @@ std::vector<double> u_column(const std::filesystem::path& csv) {
 TEST(Runner, AutoDecimationKeepsASignalThatAlternatesEveryPeriodAlternating) {
   // 44 000 steps for 20 000 rows: every 2nd row would show one sign only (aliasing the
   // chattering to a constant); an odd decimation keeps the alternation.
-  const auto dir = std::filesystem::temp_directory_path() / ("ctrlbench_decimation_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const ctrlbench::testing::ScratchDir scratch("decimation");
+  const auto& dir = scratch.path();
   const nlohmann::json j = {{"name", "decimation"},
                             {"controllers", {"alternating_test"}},
                             {"plants", {"linear2"}},
@@ -130,7 +130,6 @@ TEST(Runner, AutoDecimationKeepsASignalThatAlternatesEveryPeriodAlternating) {
   ASSERT_GT(u.size(), 10000u);
   ASSERT_LT(u.size(), 20000u);  // decimated
   for (std::size_t i = 1; i < u.size(); ++i) ASSERT_LT(u[i] * u[i - 1], 0.0) << "row " << i;
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

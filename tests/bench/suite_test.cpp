@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/scratch_dir.hpp"
 #include "bench/suite.hpp"
 
 namespace ctrlbench {
@@ -40,11 +41,11 @@ std::string error_of(const nlohmann::json& j) {
 }
 
 TEST(Suite, MalformedJsonGivesLineAndColumn) {
-  const auto path = std::filesystem::temp_directory_path() / "ctrlbench_malformed_suite.json";
+  const ctrlbench::testing::ScratchDir scratch("malformed_suite");
+  const auto path = scratch.path() / "suite.json";
   std::ofstream(path) << "{\n  \"name\": \"t\",\n  \"controllers\": [\"pid\",]\n}\n";
   EXPECT_THAT(message_of([&] { load_suite(path.string(), reg()); }),
               AllOf(HasSubstr(path.string()), HasSubstr("line 3"), HasSubstr("column")));
-  std::filesystem::remove(path);
 }
 
 TEST(Suite, MissingFileIsNamed) {

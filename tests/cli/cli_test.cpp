@@ -1,9 +1,4 @@
 // The ctrlbench command as a user runs it: exit codes, messages, no half reports.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,7 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "../common/run_command.hpp"
+#include "../common/ctrlbench_command.hpp"
+#include "../common/scratch_dir.hpp"
 #include "reports/report.hpp"
 
 namespace {
@@ -23,27 +19,18 @@ namespace fs = std::filesystem;
 
 using Result = ctrlbench::testing::CommandResult;
 
-Result run(const std::string& args) { return ctrlbench::testing::run_command(std::string(CTRLBENCH_EXE) + " " + args); }
+using ctrlbench::testing::run_ctrlbench;
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ctrlbench_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  std::string report() const { return (dir_ / "report.json").string(); }
-  fs::path dir_;
+  std::string write(const std::string& name, const std::string& text) const { return scratch_.write(name, text); }
+  std::string report() const { return scratch_.file("report.json"); }
+  ctrlbench::testing::ScratchDir scratch_{"cli"};
 };
 
 TEST_F(Cli, VersionAndHelp) {
-  EXPECT_EQ(run("--version").code, 0);
-  const Result help = run("run --help");
+  EXPECT_EQ(run_ctrlbench("--version").code, 0);
+  const Result help = run_ctrlbench("run --help");
   EXPECT_EQ(help.code, 0);
   EXPECT_THAT(help.output, AllOf(HasSubstr("--threads"), HasSubstr("--filter"), HasSubstr("--full"), HasSubstr("li2014")));
 }
@@ -64,15 +51,15 @@ TEST_F(Cli, BadSuitesExitWith2AndWriteNoReport) {
   int i = 0;
   for (const auto& [text, message] : cases) {
     const std::string suite = write("bad" + std::to_string(i++) + ".json", text);
-    const Result r = run("run " + suite + " -o " + report());
+    const Result r = run_ctrlbench("run " + suite + " -o " + report());
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_THAT(r.output, AllOf(HasSubstr(suite), HasSubstr(message)));
     EXPECT_FALSE(fs::exists(report()));
   }
-  const Result missing = run("run no_such_suite -o " + report());
+  const Result missing = run_ctrlbench("run no_such_suite -o " + report());
   EXPECT_EQ(missing.code, 2);
   EXPECT_THAT(missing.output, HasSubstr("built-in: "));
-  const Result filter = run("run --filter nothing_matches -o " + report());
+  const Result filter = run_ctrlbench("run --filter nothing_matches -o " + report());
   EXPECT_EQ(filter.code, 2);
   EXPECT_THAT(filter.output, HasSubstr("no case to run"));
   EXPECT_FALSE(fs::exists(report()));
@@ -81,57 +68,57 @@ TEST_F(Cli, BadSuitesExitWith2AndWriteNoReport) {
 TEST_F(Cli, RunsASuiteWritesTheReportAndTraces) {
   const std::string suite = write("ok.json", R"({"name": "ok", "controllers": ["pid", "bl_smc"], "plants": ["li2014"],
       "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 2e-4}, "timing": {"samples": 500, "warmup": 50}})");
-  const Result r = run("run " + suite + " --threads 2 -o " + report() + " --traces " + (dir_ / "traces").string());
+  const Result r = run_ctrlbench("run " + suite + " --threads 2 -o " + report() + " --traces " + scratch_.file("traces"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr("step_1um"), HasSubstr("pid/li2014"), HasSubstr("[2/2]")));
   const auto rep = ctrlbench::report::read_report(report());
   ASSERT_EQ(rep.runs.size(), 2u);
   EXPECT_EQ(rep.runs[0].status, "ok");
-  EXPECT_TRUE(fs::exists(dir_ / "traces" / "pid__li2014__step_1um.csv"));
+  EXPECT_TRUE(fs::exists(scratch_.path() / "traces" / "pid__li2014__step_1um.csv"));
 }
 
 TEST_F(Cli, ListsSuitesAndParameters) {
-  const Result suites = run("list suites");
+  const Result suites = run_ctrlbench("list suites");
   EXPECT_EQ(suites.code, 0);
   EXPECT_THAT(suites.output, AllOf(HasSubstr("li2014"), HasSubstr("reproduction")));
-  const Result params = run("list --params bl_smc");
+  const Result params = run_ctrlbench("list --params bl_smc");
   EXPECT_THAT(params.output, AllOf(HasSubstr("phi"), HasSubstr("m/s"), HasSubstr("range (0, inf)")));
 }
 
 TEST_F(Cli, TheShippedSuiteFileParses) {
-  const Result r = run("run " + std::string(CTRLBENCH_SOURCE_DIR) + "/suites/li2014.json --filter nothing -o " + report());
+  const Result r = run_ctrlbench("run " + std::string(CTRLBENCH_SOURCE_DIR) + "/suites/li2014.json --filter nothing -o " + report());
   EXPECT_THAT(r.output, HasSubstr("suites/li2014.json: no case to run"));  // parsed, valid, filtered to nothing
 }
 
 TEST_F(Cli, CompareExitCodes) {
   const std::string suite = write("q.json", R"({"name": "q", "controllers": ["pid"], "plants": ["li2014"],
       "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 1e-4}, "timing": {"samples": 300, "warmup": 30}})");
-  ASSERT_EQ(run("run " + suite + " -o " + report()).code, 0);
+  ASSERT_EQ(run_ctrlbench("run " + suite + " -o " + report()).code, 0);
   const std::string base = report();
-  EXPECT_EQ(run("compare " + base + " " + base).code, 0);
+  EXPECT_EQ(run_ctrlbench("compare " + base + " " + base).code, 0);
 
   // The same report with one RMSE 50 % higher.
   nlohmann::json j = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
   j["runs"][0]["metrics"]["rmse_m"] = j["runs"][0]["metrics"]["rmse_m"].get<double>() * 1.5;
   const std::string worse = write("worse.json", j.dump());
-  const Result r = run("compare " + base + " " + worse + " --format md");
+  const Result r = run_ctrlbench("compare " + base + " " + worse + " --format md");
   EXPECT_EQ(r.code, 1);
   EXPECT_THAT(r.output, AllOf(HasSubstr("| pid/li2014/step_1um | rmse_m |"), HasSubstr("regressed")));
 
   // What the gate cannot see fails it, by name: a run gone (exit 1), runs not a list (exit 2).
   nlohmann::json fewer = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
   fewer["runs"][0]["metrics"].erase("overshoot_pct");
-  const Result gone = run("compare " + base + " " + write("fewer.json", fewer.dump()));
+  const Result gone = run_ctrlbench("compare " + base + " " + write("fewer.json", fewer.dump()));
   EXPECT_EQ(gone.code, 1);
   EXPECT_THAT(gone.output, HasSubstr("pid/li2014/step_1um: metric overshoot_pct is in the base, missing"));
   // No run matched: nothing was compared, and that is bad input, not a verdict.
   fewer["runs"] = nlohmann::json::array();
-  const Result none = run("compare " + base + " " + write("none.json", fewer.dump()));
+  const Result none = run_ctrlbench("compare " + base + " " + write("none.json", fewer.dump()));
   EXPECT_EQ(none.code, 2);
   EXPECT_THAT(none.output, HasSubstr("none.json: no run has the id of a run of"));
   nlohmann::json relabelled = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
   relabelled["runs"][0]["id"] = "pid_v2/li2014/step_1um";
-  const Result other = run("compare " + base + " " + write("relabelled.json", relabelled.dump()));
+  const Result other = run_ctrlbench("compare " + base + " " + write("relabelled.json", relabelled.dump()));
   EXPECT_EQ(other.code, 2);
   EXPECT_THAT(other.output, AllOf(HasSubstr("base: pid/li2014/step_1um"), HasSubstr("new: pid_v2/li2014/step_1um")));
 
@@ -139,23 +126,23 @@ TEST_F(Cli, CompareExitCodes) {
   nlohmann::json retuned = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
   retuned["runs"][0]["params"]["controller"]["kp"] = 12345.0;
   retuned["runs"][0]["metrics"]["rmse_m"] = retuned["runs"][0]["metrics"]["rmse_m"].get<double>() * 2;
-  const Result tuned = run("compare " + base + " " + write("retuned.json", retuned.dump()));
+  const Result tuned = run_ctrlbench("compare " + base + " " + write("retuned.json", retuned.dump()));
   EXPECT_EQ(tuned.code, 1);
   EXPECT_THAT(tuned.output, AllOf(HasSubstr("parameters changed"), HasSubstr("controller.kp"), HasSubstr("-> 12345"),
                                   HasSubstr("rmse_m"), Not(HasSubstr("missing in the new report"))));
   fewer["runs"] = nlohmann::json::object();
-  const Result object = run("compare " + base + " " + write("object.json", fewer.dump()));
+  const Result object = run_ctrlbench("compare " + base + " " + write("object.json", fewer.dump()));
   EXPECT_EQ(object.code, 2);
   EXPECT_THAT(object.output, HasSubstr("object.json: runs: expected a list"));
 
   j["schema_version"] = 7;
   const std::string future = write("future.json", j.dump());
-  const Result v = run("compare " + base + " " + future);
+  const Result v = run_ctrlbench("compare " + base + " " + future);
   EXPECT_EQ(v.code, 2);
   EXPECT_THAT(v.output, HasSubstr("schema_version 7"));
-  EXPECT_EQ(run("compare " + base + " /no/such/report.json").code, 2);
+  EXPECT_EQ(run_ctrlbench("compare " + base + " /no/such/report.json").code, 2);
   const std::string policy = write("policy.json", "{\"rules\": [");
-  const Result p = run("compare " + base + " " + base + " --policy " + policy);
+  const Result p = run_ctrlbench("compare " + base + " " + base + " --policy " + policy);
   EXPECT_EQ(p.code, 2);
   EXPECT_THAT(p.output, HasSubstr("parse error"));
 }

@@ -1,6 +1,5 @@
 // ctrlbench cost as CI runs it: callgrind's counts per step are exact (the same on every run),
 // a property of the step rather than of the region's length, and gate `compare`.
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -9,7 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "../common/have_tool.hpp"
-#include "../common/run_command.hpp"
+#include "../common/ctrlbench_command.hpp"
+#include "../common/scratch_dir.hpp"
 #include "reports/report.hpp"
 
 namespace {
@@ -18,9 +18,7 @@ using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 using ctrlbench::testing::CommandResult;
 
-CommandResult run(const std::string& args) {
-  return ctrlbench::testing::run_command(std::string(CTRLBENCH_EXE) + " " + args);
-}
+using ctrlbench::testing::run_ctrlbench;
 
 class CostCli : public ::testing::Test {
  protected:
@@ -29,20 +27,15 @@ class CostCli : public ::testing::Test {
     GTEST_SKIP() << "valgrind cannot run an AddressSanitizer build";
 #endif
     if (!ctrlbench::testing::have_tool("valgrind")) GTEST_SKIP() << "valgrind is not installed";
-    dir_ = fs::temp_directory_path() / ("ctrlbench_cost_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty()) fs::remove_all(dir_);
   }
   // The report of `ctrlbench cost ARGS -o NAME`.
   ctrlbench::report::Report cost(const std::string& args, const std::string& name) {
-    const std::string path = (dir_ / name).string();
-    const CommandResult r = run("cost " + args + " -o " + path);
+    const std::string path = scratch_.file(name);
+    const CommandResult r = run_ctrlbench("cost " + args + " -o " + path);
     EXPECT_EQ(r.code, 0) << r.output;
     return ctrlbench::report::read_report(path);
   }
-  fs::path dir_;
+  ctrlbench::testing::ScratchDir scratch_{"cost"};
 };
 
 TEST_F(CostCli, CountsRepeatExactlyAndTheLoopCostsMoreThanItsController) {
@@ -75,22 +68,22 @@ TEST_F(CostCli, ACountIsTheStepsNotTheRegionsSetUp) {
 
 TEST_F(CostCli, CompareGatesOnTheCountsAndSaysSo) {
   cost("pid --steps 2000", "base.json");
-  const std::string base = (dir_ / "base.json").string();
-  EXPECT_EQ(run("compare " + base + " " + base + " --only instructions").code, 0);
+  const std::string base = scratch_.file("base.json");
+  EXPECT_EQ(run_ctrlbench("compare " + base + " " + base + " --only instructions").code, 0);
   // A base 5 % cheaper than what was measured: the new report is 5 % more instructions.
   nlohmann::json j;
   std::ifstream(base) >> j;
   for (auto& r : j.at("runs")) r["timing"]["loop_instructions_per_step"] = r["timing"]["loop_instructions_per_step"].get<double>() / 1.05;
-  const std::string cheaper = (dir_ / "cheaper.json").string();
+  const std::string cheaper = scratch_.file("cheaper.json");
   std::ofstream(cheaper) << j.dump();
-  const CommandResult r = run("compare " + cheaper + " " + base + " --only instructions");
+  const CommandResult r = run_ctrlbench("compare " + cheaper + " " + base + " --only instructions");
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("instructions per step (closed loop)"));
   EXPECT_THAT(r.output, HasSubstr("REGRESSED: instruction count (exact)"));
 }
 
 TEST_F(CostCli, AnUnknownNameIsBadInput) {
-  const CommandResult r = run("cost no_such_thing");
+  const CommandResult r = run_ctrlbench("cost no_such_thing");
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.output, HasSubstr("no_such_thing is neither a suite (file or built-in) nor a registered controller"));
 }

@@ -1,7 +1,5 @@
 #pragma once
 // A scratch directory to run ctrlbench in, and a small suite to vary.
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -10,25 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "../common/run_command.hpp"
+#include "../common/scratch_dir.hpp"
 
 namespace ctrlbench::testing {
 
 class Hostile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("ctrlbench_hostile_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    const auto p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
+  std::string write(const std::string& name, const std::string& text) const { return scratch_.write(name, text); }
   /// `args` of ctrlbench, run by the shell in the scratch directory.
   CommandResult in_dir(const std::string& args) const {
     return run_command("cd '" + dir_.string() + "' && " + CTRLBENCH_EXE + " " + args);
@@ -51,7 +37,8 @@ class Hostile : public ::testing::Test {
     }
     return s + "}";
   }
-  std::filesystem::path dir_;
+  ScratchDir scratch_{"hostile"};
+  const std::filesystem::path& dir_ = scratch_.path();
 };
 
 }  // namespace ctrlbench::testing

@@ -1,7 +1,6 @@
 // ctrlbench tune as a user runs it: exit 0 and a tuned suite that `ctrlbench run` takes, with
 // the held-out seeds and a tuning record; exit 2 naming the field for a bad tuning block;
 // exit 1, the entry's params kept, when nothing is feasible.
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,26 +10,20 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "../common/run_command.hpp"
+#include "../common/ctrlbench_command.hpp"
+#include "../common/scratch_dir.hpp"
 
 namespace {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-ctrlbench::testing::CommandResult run(const std::string& args) {
-  return ctrlbench::testing::run_command(std::string(CTRLBENCH_EXE) + " " + args);
-}
+using ctrlbench::testing::run_ctrlbench;
 
 class TuneCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ctrlbench_tune_cli_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string suite(const std::string& kd_range, const std::string& constraints = "{}") {
-    const fs::path p = dir_ / "pd.json";
+    const std::string p = scratch_.file("pd.json");
     std::ofstream(p) << R"({"name": "pd", "controllers": [{"name": "pid", "label": "pd",
         "params": {"kp": 1, "ki": 0, "kd": 0.01, "derivative_filter_hz": 200},
         "tune": {"kp": {"min": 0.01, "max": 100, "scale": "log"}, "kd": )" << kd_range << R"(}}, "bl_smc"],
@@ -39,15 +32,15 @@ class TuneCli : public ::testing::Test {
       "sim": {"dt_s": 1e-3, "seeds": [7]},
       "tuning": {"cost": {"ise": {"weight": 1, "scale": 1e-9}}, "budget": 20, "constraints": )" << constraints << R"(,
                  "train": {"seeds": [0, 1]}, "holdout": {"seeds": [7, 8]}}})";
-    return p.string();
+    return p;
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string path(const std::string& name) const { return scratch_.file(name); }
+  ctrlbench::testing::ScratchDir scratch_{"tune_cli"};
 };
 
 TEST_F(TuneCli, WritesATunedSuiteThatRunsOnTheHeldOutSeeds) {
   const std::string out = path("tuned.json");
-  const auto r = run("tune " + suite(R"({"min": 1e-4, "max": 1, "scale": "log"})") + " --threads 2 -o " + out);
+  const auto r = run_ctrlbench("tune " + suite(R"({"min": 1e-4, "max": 1, "scale": "log"})") + " --threads 2 -o " + out);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("pd  evaluation 1  cost"));
   EXPECT_THAT(r.output, HasSubstr("20 evaluations"));
@@ -58,13 +51,13 @@ TEST_F(TuneCli, WritesATunedSuiteThatRunsOnTheHeldOutSeeds) {
   EXPECT_EQ(tuned["controllers"][0]["tuning"]["evaluations"], 20);
   EXPECT_EQ(tuned["controllers"][0]["tuning"]["initial"]["params"]["kd"], 0.01);  // exactly the entry's
   EXPECT_EQ(tuned["controllers"][1], "bl_smc");  // no "tune": as it was
-  const auto again = run("run " + out + " --no-timing -o " + path("report.json"));
+  const auto again = run_ctrlbench("run " + out + " --no-timing -o " + path("report.json"));
   EXPECT_EQ(again.code, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("pd/linear2/step/8"));
 }
 
 TEST_F(TuneCli, ABadTuningBlockExitsWith2NamingTheField) {
-  const auto r = run("tune " + suite(R"({"min": 0, "max": 1, "scale": "log"})") + " -o " + path("t.json"));
+  const auto r = run_ctrlbench("tune " + suite(R"({"min": 0, "max": 1, "scale": "log"})") + " -o " + path("t.json"));
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("controllers[0].tune.kd: a log range must not reach 0"));
   EXPECT_FALSE(fs::exists(path("t.json")));
@@ -72,7 +65,7 @@ TEST_F(TuneCli, ABadTuningBlockExitsWith2NamingTheField) {
 
 TEST_F(TuneCli, AnInfeasibleTuningExitsWith1AndKeepsTheEntrysParams) {
   const std::string out = path("tuned.json");
-  const auto r = run("tune " + suite(R"({"min": 1e-4, "max": 1, "scale": "log"})", R"({"rmse_m": {"max": 1e-6}})") +
+  const auto r = run_ctrlbench("tune " + suite(R"({"min": 1e-4, "max": 1, "scale": "log"})", R"({"rmse_m": {"max": 1e-6}})") +
                      " -o " + out);
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("pd: no candidate meets the constraints in 20 evaluations; the least violating"));

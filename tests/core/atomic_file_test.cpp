@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/file_size_limit.hpp"
+#include "../common/scratch_dir.hpp"
 #include "core/atomic_file.hpp"
 #include "core/config_error.hpp"
 
@@ -22,15 +23,6 @@ namespace fs = std::filesystem;
 
 class AtomicFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ctrlbench_atomic_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    fs::permissions(dir_, fs::perms::owner_all);
-    fs::remove_all(dir_);
-  }
   std::string read(const fs::path& p) const {
     std::ifstream is(p);
     std::stringstream s;
@@ -50,7 +42,8 @@ class AtomicFile : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
+  ctrlbench::testing::ScratchDir scratch_{"atomic"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(AtomicFile, ReplacesARegularFileAndLeavesNoTemporary) {

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/scratch_dir.hpp"
 #include "core/scratch.hpp"
 
 namespace ctrlbench {
@@ -18,10 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(Interrupts, RemoveScratchKillTheChildsGroupAndExitWith128PlusTheSignal) {
-  const fs::path dir = fs::temp_directory_path() / ("ctrlbench_interrupts_" + std::to_string(::getpid()));
   for (const auto& [sig, code] : {std::pair{SIGINT, 130}, std::pair{SIGTERM, 143}}) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const ctrlbench::testing::ScratchDir scratch("interrupts");
+    const fs::path& dir = scratch.path();
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
     const pid_t pid = ::fork();
@@ -62,7 +62,6 @@ TEST(Interrupts, RemoveScratchKillTheChildsGroupAndExitWith128PlusTheSignal) {
     EXPECT_TRUE(gone) << "the registered child " << sleeper << " survived signal " << sig;
     if (!gone) ::kill(sleeper, SIGKILL);
   }
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/scratch_dir.hpp"
 #include "core/config_error.hpp"
 #include "core/json_file.hpp"
 
@@ -67,8 +68,8 @@ TEST(JsonFile, ANumberBeyondDoublesRangeIsAnErrorNamingTheFile) {
 }
 
 TEST(JsonFile, OnlyRegularFilesAreRead) {
-  const fs::path dir = fs::temp_directory_path() / ("ctrlbench_json_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const ctrlbench::testing::ScratchDir scratch("json");
+  const fs::path& dir = scratch.path();
   EXPECT_THAT(file_error(dir), HasSubstr(dir.string() + ": a directory, not a regular file"));
   EXPECT_THAT(file_error("/dev/zero"), HasSubstr("/dev/zero: a character device, not a regular file"));
   const fs::path fifo = dir / "fifo";
@@ -79,7 +80,6 @@ TEST(JsonFile, OnlyRegularFilesAreRead) {
   EXPECT_EQ(read_json_file(dir / "ok.json", kConfigJsonLimits)["a"][2]["b"], nullptr);
   std::ofstream(dir / "big.json") << "[" << std::string(5u << 20, ' ') << "]";
   EXPECT_THAT(file_error(dir / "big.json"), HasSubstr("bytes, more than the 4194304"));
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/run_command.hpp"
+#include "../common/scratch_dir.hpp"
 #include "reports/report.hpp"
 
 namespace {
@@ -38,8 +39,8 @@ TEST(Plugins, AGoodPluginAddsEntriesListedWithTheirOrigin) {
 }
 
 TEST(Plugins, PluginPathDirectoriesAreLoaded) {
-  const fs::path dir = fs::temp_directory_path() / ("ctrlbench_plugin_path_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const ctrlbench::testing::ScratchDir scratch("plugin_path");
+  const fs::path& dir = scratch.path();
   fs::copy_file(PLUGIN_good, dir / "good.so");
   const Result r = run("list controllers", "CTRLBENCH_PLUGIN_PATH=" + dir.string());
   EXPECT_EQ(r.code, 0) << r.output;
@@ -47,11 +48,11 @@ TEST(Plugins, PluginPathDirectoriesAreLoaded) {
   const Result missing = run("list controllers", "CTRLBENCH_PLUGIN_PATH=/no/such/dir");
   EXPECT_EQ(missing.code, 2);
   EXPECT_THAT(missing.output, HasSubstr("CTRLBENCH_PLUGIN_PATH: /no/such/dir is not a directory"));
-  fs::remove_all(dir);
 }
 
 TEST(Plugins, EachLoadingErrorNamesTheFileAndTheCause) {
-  const fs::path text = fs::temp_directory_path() / ("ctrlbench_not_a_library_" + std::to_string(::getpid()) + ".so");
+  const ctrlbench::testing::ScratchDir scratch("not_a_library");
+  const fs::path text = scratch.path() / "text.so";
   std::ofstream(text) << "not an ELF file\n";
   const std::pair<std::string, std::string> cases[] = {
       {"/no/such/plugin.so", "plugin /no/such/plugin.so: no such file"},
@@ -65,12 +66,11 @@ TEST(Plugins, EachLoadingErrorNamesTheFileAndTheCause) {
     EXPECT_EQ(r.code, 2) << path << ": " << r.output;
     EXPECT_THAT(r.output, AllOf(HasSubstr(path), HasSubstr(message)));
   }
-  fs::remove(text);
 }
 
 TEST(Plugins, IsolateSurvivesACrashAndAHang) {
-  const fs::path dir = fs::temp_directory_path() / ("ctrlbench_isolate_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const ctrlbench::testing::ScratchDir scratch("isolate");
+  const fs::path& dir = scratch.path();
   const fs::path suite = dir / "suite.json";
   std::ofstream(suite) << R"({"name": "isolate", "controllers": ["pid", "test_crashing", "test_looping", "bl_smc"],
       "plants": ["li2014"], "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 1e-4},
@@ -97,7 +97,6 @@ TEST(Plugins, IsolateSurvivesACrashAndAHang) {
       EXPECT_THAT(run.error, HasSubstr("killed by signal"));
     }
   }
-  fs::remove_all(dir);
 }
 
 // A plugin cut short (a partial download): dlopen would map it and die of SIGBUS reading
@@ -106,7 +105,8 @@ TEST(Plugins, ATruncatedLibraryIsRefusedNotMapped) {
   const auto size = fs::file_size(PLUGIN_good);
   std::ifstream good(PLUGIN_good, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(good)), {});
-  const fs::path cut = fs::temp_directory_path() / ("ctrlbench_truncated_" + std::to_string(::getpid()) + ".so");
+  const ctrlbench::testing::ScratchDir scratch("truncated");
+  const fs::path cut = scratch.path() / "cut.so";
   for (const double fraction : {0.5, 0.25, 0.9, 0.999, 0.01}) {
     const auto n = static_cast<std::size_t>(fraction * static_cast<double>(size));
     std::ofstream(cut, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(n));
@@ -116,7 +116,6 @@ TEST(Plugins, ATruncatedLibraryIsRefusedNotMapped) {
   }
   const Result fifo = run("list --plugin /dev/stdin < /dev/null");
   EXPECT_EQ(fifo.code, 2) << fifo.output;
-  fs::remove(cut);
 }
 
 TEST(Plugins, ARegistrationThatThrowsANonStdValueIsALoadingError) {
@@ -128,12 +127,6 @@ TEST(Plugins, ARegistrationThatThrowsANonStdValueIsALoadingError) {
 
 class HostilePlugin : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ctrlbench_hostile_plugin_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // A suite of `controllers` (a JSON list) and pid, run with the hostile plugin.
   Result run_suite(const std::string& controllers, const std::string& flags) const {
     std::ofstream(dir_ / "suite.json") << R"({"name": "hostile", "controllers": )" << controllers
@@ -147,7 +140,8 @@ class HostilePlugin : public ::testing::Test {
     for (auto& r : ctrlbench::report::read_report(dir_ / "report.json").runs) out[r.controller] = r;
     return out;
   }
-  fs::path dir_;
+  ctrlbench::testing::ScratchDir scratch_{"hostile_plugin"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 TEST_F(HostilePlugin, ExceptionsOfAnyTypeInAnyPhaseAreTheirCasesErrors) {

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/scratch_dir.hpp"
 #include "reports/html_report.hpp"
 
 namespace ctrlbench::report {
@@ -45,8 +46,8 @@ report::Run first_order(const std::string& controller, double fc_hz, std::uint64
 }
 
 TEST(BodePlot, AStepSineReferenceGetsGainAndPhaseACurvePerController) {
-  const fs::path out = fs::temp_directory_path() / ("ctrlbench_bode_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const ctrlbench::testing::ScratchDir scratch("bode");
+  const fs::path out = scratch.path() / "page";
   Report r;
   r.suite = {{"name", "frf"}};
   r.runs = {first_order("pid", 50.0, 0), first_order("pid", 50.0, 1), first_order("adrc", 200.0, 0)};
@@ -64,12 +65,11 @@ TEST(BodePlot, AStepSineReferenceGetsGainAndPhaseACurvePerController) {
   }
   EXPECT_NE(read(out / "fig" / "frf_bode_gain.svg").find("gain (dB)"), std::string::npos);
   EXPECT_NE(read(out / "fig" / "frf_bode_phase.svg").find("phase (degrees)"), std::string::npos);
-  fs::remove_all(out);
 }
 
 TEST(BodePlot, NoFrequencyResponseNoBodePlot) {
-  const fs::path out = fs::temp_directory_path() / ("ctrlbench_nobode_" + std::to_string(::getpid()));
-  fs::remove_all(out);
+  const ctrlbench::testing::ScratchDir scratch("nobode");
+  const fs::path out = scratch.path() / "page";
   Report r;
   r.suite = {{"name", "steps"}};
   report::Run step;
@@ -79,7 +79,6 @@ TEST(BodePlot, NoFrequencyResponseNoBodePlot) {
   write_html_report(r, HtmlInputs{out / "no_traces", {}}, out);
   EXPECT_EQ(read(out / "index.html").find("bode"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "fig" / "step_bode_gain.svg"));
-  fs::remove_all(out);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/have_tool.hpp"
+#include "../common/scratch_dir.hpp"
 #include "reports/figure.hpp"
 
 namespace ctrlbench::report {
@@ -45,16 +46,10 @@ const std::vector<std::string> kHostile = {
 
 class FigureTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ctrlbench_figure_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-    fs::current_path(dir_);  // a command that ran would leave its file here
-  }
-  void TearDown() override {
-    fs::current_path(fs::temp_directory_path());
-    fs::remove_all(dir_);
-  }
-  fs::path dir_;
+  void SetUp() override { fs::current_path(dir_); }  // a command that ran would leave its file here
+  void TearDown() override { fs::current_path(fs::temp_directory_path()); }
+  ctrlbench::testing::ScratchDir scratch_{"figure"};
+  const fs::path& dir_ = scratch_.path();
 };
 
 // The inner text of a quoted gnuplot string may hold only [A-Za-z0-9 ._+,:()/-] and escapes

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/file_size_limit.hpp"
+#include "../common/scratch_dir.hpp"
 #include "reports/context.hpp"
 #include "reports/report.hpp"
 
@@ -124,8 +125,8 @@ TEST(Report, SchemaVersionIsCheckedOnRead) {
 }
 
 TEST(Report, WritesAtomically) {
-  const auto dir = std::filesystem::temp_directory_path() / "ctrlbench_report_test";
-  std::filesystem::remove_all(dir);
+  const ctrlbench::testing::ScratchDir scratch("report");
+  const auto& dir = scratch.path();
   const auto path = dir / "sub" / "r.json";
   write_atomically(sample(), path);
   EXPECT_EQ(read_report(path).runs.size(), 2u);
@@ -138,15 +139,14 @@ TEST(Report, WritesAtomically) {
   std::filesystem::create_directories(blocked / "r.json");  // a directory where the file should go
   EXPECT_ANY_THROW(write_atomically(sample(), blocked / "r.json"));
   EXPECT_TRUE(std::filesystem::is_directory(blocked / "r.json"));
-  std::filesystem::remove_all(dir);
 }
 
 // The report a CI job or a colleague already has is replaced whole or not at all: a new report
 // that cannot be written in full (the file size limit here, a full disk in the field) leaves
 // the old one readable, and one that is written never changes the old file under a reader.
 TEST(Report, AFailedRewriteLeavesTheOldReportWhole) {
-  const auto dir = std::filesystem::temp_directory_path() / ("ctrlbench_report_rewrite_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
+  const ctrlbench::testing::ScratchDir scratch("report_rewrite");
+  const auto& dir = scratch.path();
   const auto path = dir / "r.json";
   write_atomically(sample(), path);
   const auto old_size = std::filesystem::file_size(path);
@@ -165,7 +165,6 @@ TEST(Report, AFailedRewriteLeavesTheOldReportWhole) {
   write_atomically(bigger, path);
   EXPECT_EQ(read_report(path).runs.size(), 202u);
   EXPECT_EQ(read_report(dir / "held.json").runs.size(), 2u);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Report, FileStemsOfDistinctIdsAreDistinctSafeAndBounded) {
