@@ -6,14 +6,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "core/scratch.hpp"
 
@@ -116,9 +120,31 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
+// Waits for `pid`: its status, or nothing when it ran past `timeout_s`, in which case its
+// process group (it has its own) is killed and reaped. Polls, with a sleep that grows from
+// 1 ms to 20 ms: a figure takes tens of milliseconds.
+std::optional<int> wait_with_timeout(pid_t pid, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  auto pause = std::chrono::milliseconds(1);
+  int status = 0;
+  for (;;) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) return status;
+    if (done < 0 && errno != EINTR) return -1;  // not our child any more: a failure, not a hang
+    if (std::chrono::steady_clock::now() >= deadline) {
+      ::kill(-pid, SIGKILL);
+      while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      }
+      return std::nullopt;
+    }
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::milliseconds(20));
+  }
+}
+
 // gnuplot in `dir`, by an argument vector (no shell), its output to the log; the signals the
 // caller may block (core/interrupts.hpp) unblocked for it.
-void run_gnuplot(const fs::path& dir) {
+void run_gnuplot(const fs::path& dir, double timeout_s) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
@@ -144,10 +170,15 @@ void run_gnuplot(const fs::path& dir) {
                              " (is gnuplot installed? Debian: apt-get install gnuplot-nox)");
   }
   register_child(pid);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const std::optional<int> waited = wait_with_timeout(pid, timeout_s);
   unregister_child(pid);
+  if (!waited) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", timeout_s);
+    throw std::runtime_error(std::string("gnuplot did not finish within ") + limit + " s and was killed: " +
+                             read_text(dir / kLog));
+  }
+  const int status = *waited;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     throw std::runtime_error("gnuplot failed: " + read_text(dir / kLog));
   }
@@ -170,7 +201,7 @@ std::string gnuplot_string(const std::string& text) {
   return out + "\"";
 }
 
-void draw_svg(const Figure& f, const fs::path& svg) {
+void draw_svg(const Figure& f, const fs::path& svg, double timeout_s) {
   if (f.series.empty()) throw std::invalid_argument("figure: \"" + f.title + "\" has no series");
   const fs::path parent = svg.has_parent_path() ? svg.parent_path() : fs::path(".");
   ScratchPath dir(make_scratch_directory(parent, ".figure"));
@@ -180,7 +211,7 @@ void draw_svg(const Figure& f, const fs::path& svg) {
     os << script(f);
     if (!os) throw std::runtime_error("figure: cannot write the gnuplot script in " + dir.path().string());
   }
-  run_gnuplot(dir.path());
+  run_gnuplot(dir.path(), timeout_s);
   // Within one directory's file system: the figure appears whole or not at all.
   fs::rename(dir.path() / kOutput, svg);
 }

@@ -43,10 +43,16 @@ struct Figure {
   std::vector<Marker> markers;
 };
 
+/// How long gnuplot may take for one figure. A figure of the page takes well under a second
+/// (its series are bounded by the report reader's limits); one that takes a minute is a
+/// gnuplot that hangs, and the page must not hang with it.
+inline constexpr double kGnuplotTimeoutS = 60;
+
 /// Draws `f` as an SVG at `svg` (written atomically). Throws std::runtime_error when gnuplot
-/// is missing or fails (its messages are quoted), std::invalid_argument for a colour that
-/// is not "#RRGGBB" or series whose x and y differ in length.
-void draw_svg(const Figure& f, const std::filesystem::path& svg);
+/// is missing, fails (its messages are quoted) or runs past `timeout_s` (it is killed, with
+/// its process group), std::invalid_argument for a colour that is not "#RRGGBB" or series
+/// whose x and y differ in length.
+void draw_svg(const Figure& f, const std::filesystem::path& svg, double timeout_s = kGnuplotTimeoutS);
 
 /// `text` as a gnuplot double-quoted string whose characters are all in a fixed safe set
 /// (letters, digits, space and . _ - + , : ( ) /); every other byte as a three-digit octal

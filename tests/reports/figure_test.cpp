@@ -1,7 +1,9 @@
 // Figures: any text becomes a title and nothing else, whatever it contains.
+#include <signal.h>
 #include <unistd.h>
 
 #include <cctype>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -118,6 +120,47 @@ TEST_F(FigureTest, AFailingGnuplotLeavesNoTargetAndNoScratch) {
   f.series.push_back({"a", "#000000", Series::Style::line, 1.5, {-1.0, 0.0}, {0.0, 1.0}});
   EXPECT_THROW(draw_svg(f, dir_ / "x.svg"), std::runtime_error);
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// A gnuplot that hangs (here a stand-in first on PATH that sleeps and keeps a child) is killed
+// with its process group at the timeout, and leaves nothing behind.
+TEST_F(FigureTest, AGnuplotThatHangsIsKilledAtTheTimeoutWithItsChildren) {
+  const ctrlbench::testing::ScratchDir bin("hanging_gnuplot");
+  const std::string pids = bin.file("pids");
+  const std::string script = bin.write("gnuplot", "#!/bin/sh\nsleep 300 &\necho $$ $! > " + pids + "\nwait\n");
+  fs::permissions(script, fs::perms::owner_all);
+  const std::string old_path = std::getenv("PATH");
+  ::setenv("PATH", (bin.path().string() + ":" + old_path).c_str(), 1);
+  Figure f;
+  f.series.push_back({"a", "#000000", Series::Style::line, 1.5, {0.0, 1.0}, {0.0, 1.0}});
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  try {
+    draw_svg(f, dir_ / "x.svg", 0.5);
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ::setenv("PATH", old_path.c_str(), 1);
+  EXPECT_THAT(error, HasSubstr("gnuplot did not finish within 0.5 s and was killed"));
+  EXPECT_GE(waited_s, 0.5);
+  EXPECT_LT(waited_s, 30.0);  // far below the sleep: it did not wait for the script to end
+  EXPECT_TRUE(fs::is_empty(dir_));
+  std::ifstream is(pids);
+  pid_t shell = 0, sleeper = 0;
+  ASSERT_TRUE(is >> shell >> sleeper) << "the stand-in did not start";
+  // Killed: gone, or a zombie its new parent (init) has not reaped yet.
+  for (const pid_t pid : {shell, sleeper}) {
+    bool gone = false;
+    for (int i = 0; i < 500 && !gone; ++i) {
+      std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+      const std::string text((std::istreambuf_iterator<char>(stat)), {});
+      gone = text.empty() || text.find(") Z") != std::string::npos;
+      if (!gone) ::usleep(10000);
+    }
+    EXPECT_TRUE(gone) << "pid " << pid << " survived";
+    if (!gone) ::kill(pid, SIGKILL);
+  }
 }
 
 }  // namespace
