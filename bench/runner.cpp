@@ -8,6 +8,7 @@
 #include <type_traits>
 #include <filesystem>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -56,30 +57,38 @@ Trace simulate_into(report::Run& run, SampledPlant& plant, Controller& controlle
   return trace;
 }
 
-// The samples of a Monte Carlo case: sample i's plant drawn for i (the same for every
-// controller), its noise keyed by (i, case seed), the controller built for the nominal plant.
-// Sample 0 gives the run its trace, inputs for timing and frequency response.
-Trace run_samples(report::Run& run, const Suite& s, const Case& c, const Registries& reg, const nlohmann::json& cp,
-                  const nlohmann::json& pp, const Reference& reference, const SimConfig& nominal_sim) {
+// The samples of a Monte Carlo case (all, or a shard's share `c.samples`): sample i's plant
+// drawn for i (the same for every controller), its noise keyed by (i, case seed), the
+// controller built for the nominal plant. Sample 0 gives the run its trace, inputs for timing
+// and frequency response; a share without it returns no trace.
+std::optional<Trace> run_samples(report::Run& run, const Suite& s, const Case& c, const Registries& reg,
+                                 const nlohmann::json& cp, const nlohmann::json& pp, const Reference& reference,
+                                 const SimConfig& nominal_sim) {
   const Uncertainty& u = *s.uncertainty;
   const ComponentSpec& cs = s.controllers[c.controller];
   const ComponentSpec& ps = s.plants[c.plant];
   const ParamSpecs& specs = reg.plants.get(ps.name).specs;
   const nlohmann::json& nominal = run.params.at("plant");
+  std::vector<std::size_t> indices = c.samples;
+  if (indices.empty()) {
+    indices.resize(u.samples);
+    std::iota(indices.begin(), indices.end(), std::size_t{0});
+  }
+  const std::size_t count = indices.size();
   report::SampleSet set;
   set.seed = u.seed;
-  set.status.reserve(u.samples);
+  set.status.reserve(count);
   const long long steps = step_count(nominal_sim, reference);
-  Trace first;
-  std::size_t ok = 0;
-  for (std::size_t i = 0; i < u.samples; ++i) {
+  std::optional<Trace> first;
+  for (std::size_t at = 0; at < count; ++at) {
+    const std::size_t i = indices[at];
     report::Run one;
     try {
       nlohmann::json drawn_params = pp;
       for (const auto& [name, value] : draw_plant(u, specs, nominal, i)) {
         drawn_params[name] = value;
-        set.drawn[name].resize(u.samples, std::numeric_limits<double>::quiet_NaN());
-        set.drawn[name][i] = value;
+        set.drawn[name].resize(count, std::numeric_limits<double>::quiet_NaN());
+        set.drawn[name][at] = value;
       }
       auto plant = reg.plants.create(ps.name, drawn_params);
       auto controller = reg.controllers.create(cs.name, cp);
@@ -100,17 +109,13 @@ Trace run_samples(report::Run& run, const Suite& s, const Case& c, const Registr
     }
     run.steps += one.steps;
     run.wall_s += one.wall_s;
-    ok += one.status == "ok";
-    if (run.status.empty() || (run.status != "ok" && one.status == "ok")) run.status = one.status;
     set.status.push_back(one.status);
     for (const auto& [name, value] : one.metrics) {
-      set.metrics[name].resize(u.samples, std::numeric_limits<double>::quiet_NaN());
-      set.metrics[name][i] = value;
+      set.metrics[name].resize(count, std::numeric_limits<double>::quiet_NaN());
+      set.metrics[name][at] = value;
     }
   }
-  // With some sample ok the run is ok: its metrics are the ok samples' and failure_rate says
-  // how many were not; with none, it has the status of its first sample.
-  if (ok == 0) run.status = set.status.front();
+  run.status = report::status_of_samples(set.status);
   run.samples = std::move(set);
   return first;
 }
@@ -148,21 +153,22 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     sim.decimation = trace_decimation(steps, s.sim.decimation);
     sim.input_samples = opt.timing ? s.timing.samples : 0;
 
-    Trace trace;
+    std::optional<Trace> trace;
     if (s.uncertainty) {
       sim.controller_model = plant->nominal();
       trace = run_samples(run, s, c, reg, cp, pp, *reference, sim);
     } else {
       trace = simulate_into(run, *plant, *controller, *reference, sim, steps);
     }
+    if (!trace) return out;  // a shard's share of the samples without sample 0: another shard has the trace
 
     if (!opt.traces_dir.empty()) {
       const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (report::file_stem(c.id) + ".csv");
       std::ostringstream csv;
-      trace.write_csv(csv);
+      trace->write_csv(csv);
       write_file_atomically(path, csv.str());  // never through a planted symlink, never half a file
     }
-    out.inputs = std::move(trace.inputs);
+    out.inputs = std::move(trace->inputs);
     out.model = plant->nominal();
   } catch (...) {  // a plugin may throw anything: an int, its own type
     run.status = "error";
@@ -279,7 +285,9 @@ unsigned worker_threads(const RunOptions& opt, std::size_t cases) {
 std::size_t batch_size(unsigned threads) { return kBatchPerThread * std::max(1u, threads); }
 
 report::Report run_suite(const Suite& s, const Registries& reg, const RunOptions& opt, Progress& progress) {
-  return run_cases(s, expand_cases(s, opt.filter), reg, opt, progress);
+  report::Report r = run_cases(s, expand_cases(s, opt.filter), reg, opt, progress);
+  report::summarize_samples(r);
+  return r;
 }
 
 report::Report run_cases(const Suite& s, const std::vector<Case>& cases, const Registries& reg, const RunOptions& opt,
@@ -333,7 +341,6 @@ report::Report run_cases(const Suite& s, const std::vector<Case>& cases, const R
   }
   progress.finish();
 
-  report::summarize_samples(r);
   r.context.update(report::build_context());
   // Where each run was timed: a merge of shards from several hosts keeps it per run.
   for (auto& run : r.runs) {

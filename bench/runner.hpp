@@ -36,8 +36,10 @@ std::size_t batch_size(unsigned threads);
 /// Every exception becomes the case's error, the suite goes on.
 report::Report run_suite(const Suite& suite, const Registries& registries, const RunOptions& options,
                          Progress& progress);
-/// The same for the given cases only (a shard of `expand_cases`); `options.filter` is recorded
-/// but not applied again.
+/// The runs of the given cases only (a shard's share of `expand_cases` and of their Monte Carlo
+/// samples, bench/shard.hpp); `options.filter` is recorded but not applied again. Monte Carlo
+/// aggregates and pairs are left to the caller: they need every sample of every controller
+/// (run_suite computes them; a merge of shards, from all the shards' samples).
 report::Report run_cases(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
                          const RunOptions& options, Progress& progress);
 

@@ -59,24 +59,50 @@ ShardSpec parse_shard_spec(const std::string& text) {
   return spec;
 }
 
-std::vector<long long> work_steps(const Suite& s, const std::vector<Case>& cases, const Registries& reg, bool full) {
-  std::vector<long long> steps;
-  steps.reserve(cases.size());
+namespace {
+
+// The control periods of one sample of each case (a case that cannot be configured: 1, the run
+// reports why).
+std::vector<long long> period_steps(const Suite& s, const std::vector<Case>& cases, const Registries& reg, bool full) {
   SimConfig sim;
   sim.dt_s = s.sim.dt_s;
   sim.duration_s = s.sim.duration_s;
-  // A Monte Carlo case simulates every sample (kMaxStepsPerCase × kMaxSamples fits in 64 bits).
-  const auto samples = static_cast<long long>(s.uncertainty ? s.uncertainty->samples : 1);
+  std::vector<long long> steps;
+  steps.reserve(cases.size());
   for (const Case& c : cases) {
     const ComponentSpec& rs = s.references[c.reference];
     try {
-      steps.push_back(samples *
-                      std::max(1LL, step_count(sim, *reg.references.create(rs.name, effective_params(rs, full)))));
+      steps.push_back(std::max(1LL, step_count(sim, *reg.references.create(rs.name, effective_params(rs, full)))));
     } catch (...) {  // the run reports it (whatever was thrown); here it only weighs nothing
       steps.push_back(1);
     }
   }
   return steps;
+}
+
+}  // namespace
+
+std::size_t samples_per_case(const Suite& s) { return s.uncertainty ? s.uncertainty->samples : 1; }
+
+std::vector<long long> work_steps(const Suite& s, const std::vector<Case>& cases, const Registries& reg, bool full) {
+  std::vector<long long> steps = period_steps(s, cases, reg, full);
+  // kMaxStepsPerCase × kMaxSamples fits in 64 bits.
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::size_t samples = cases[i].samples.empty() ? samples_per_case(s) : cases[i].samples.size();
+    steps[i] *= static_cast<long long>(samples);
+  }
+  return steps;
+}
+
+std::vector<WorkItem> work_items(const Suite& s, const std::vector<Case>& cases, const Registries& reg, bool full) {
+  const std::vector<long long> steps = period_steps(s, cases, reg, full);
+  const std::size_t per_case = samples_per_case(s);
+  std::vector<WorkItem> items;
+  items.reserve(cases.size() * per_case);  // at most kMaxSampleRuns
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    for (std::size_t i = 0; i < per_case; ++i) items.push_back({c, i, steps[c]});
+  }
+  return items;
 }
 
 std::vector<std::size_t> partition_by_steps(const std::vector<long long>& steps, std::size_t count) {
@@ -116,20 +142,33 @@ nlohmann::json build_identity() {
           {"build_type", build_info::kBuildType}};
 }
 
+namespace {
+
+std::vector<long long> steps_of(const std::vector<WorkItem>& items) {
+  std::vector<long long> steps;
+  steps.reserve(items.size());
+  for (const WorkItem& w : items) steps.push_back(w.steps);
+  return steps;
+}
+
+}  // namespace
+
 void write_shard_plan(std::ostream& os, const Suite& s, const Registries& reg, const RunOptions& opt,
                       std::size_t count) {
   const std::vector<Case> all = expand_cases(s, opt.filter);
-  const std::vector<long long> steps = work_steps(s, all, reg, opt.full);
+  const std::vector<WorkItem> work = work_items(s, all, reg, opt.full);
+  const std::vector<long long> steps = steps_of(work);
   const std::vector<std::size_t> shard_of = partition_by_steps(steps, count);
   std::vector<long long> totals(count, 0);
   std::vector<std::size_t> items(count, 0);
-  for (std::size_t i = 0; i < all.size(); ++i) {
+  for (std::size_t i = 0; i < work.size(); ++i) {
     totals[shard_of[i]] += steps[i];
     ++items[shard_of[i]];
   }
   const long long sum = std::accumulate(steps.begin(), steps.end(), 0LL);
-  os << "suite " << s.name << ": " << all.size() << " items, " << sum << " steps, " << count
-     << " shards balanced by steps\n  shard          items          steps\n";
+  os << "suite " << s.name << ": " << work.size() << " items";
+  if (s.uncertainty) os << " (" << all.size() << " cases x " << samples_per_case(s) << " Monte Carlo samples)";
+  os << ", " << sum << " steps, " << count << " shards balanced by steps\n  shard          items          steps\n";
   char line[96];
   for (std::size_t k = 0; k < count; ++k) {
     std::snprintf(line, sizeof line, "  %-12s %7zu %14lld\n", (std::to_string(k) + "/" + std::to_string(count)).c_str(),
@@ -141,22 +180,31 @@ void write_shard_plan(std::ostream& os, const Suite& s, const Registries& reg, c
     os << "balance: " << std::count(totals.begin(), totals.end(), 0LL) << " of " << count
        << " shards are empty (more shards than items)\n";
   } else {
-    std::snprintf(line, sizeof line, "balance: max/min steps %.4f\n", static_cast<double>(*hi) / static_cast<double>(*lo));
+    std::snprintf(line, sizeof line, "balance: max/min steps %.4f (%lld / %lld)\n",
+                  static_cast<double>(*hi) / static_cast<double>(*lo), *hi, *lo);
     os << line;
   }
 }
 
 ShardSelection select_shard(const Suite& s, const Registries& reg, const RunOptions& opt, ShardSpec spec) {
   const std::vector<Case> all = expand_cases(s, opt.filter);
-  const std::vector<long long> steps = work_steps(s, all, reg, opt.full);
-  const std::vector<std::size_t> shard_of = partition_by_steps(steps, spec.count);
+  const std::vector<WorkItem> work = work_items(s, all, reg, opt.full);
+  const std::vector<std::size_t> shard_of = partition_by_steps(steps_of(work), spec.count);
   ShardSelection mine;
-  mine.total_items = all.size();
-  for (std::size_t i = 0; i < all.size(); ++i) {
+  mine.total_items = work.size();
+  std::size_t last_case = all.size();
+  for (std::size_t i = 0; i < work.size(); ++i) {
     if (shard_of[i] != spec.index) continue;
-    mine.cases.push_back(all[i]);
+    const WorkItem& w = work[i];
+    // Items are case-major: a case's samples of this shard are consecutive among its items.
+    if (w.case_index != last_case) {
+      last_case = w.case_index;
+      mine.cases.push_back(all[w.case_index]);
+      mine.cases.back().samples.clear();
+    }
+    if (s.uncertainty) mine.cases.back().samples.push_back(w.sample);
     mine.items.push_back(i);
-    mine.steps += steps[i];
+    mine.steps += w.steps;
   }
   return mine;
 }
@@ -171,6 +219,7 @@ report::Report run_shard(const Suite& s, const Registries& reg, const RunOptions
              {"build", build_identity()},
              {"items", mine.items},
              {"total_items", mine.total_items},
+             {"samples_per_case", samples_per_case(s)},
              {"steps", mine.steps}};
   return r;
 }

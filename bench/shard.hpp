@@ -28,10 +28,26 @@ inline constexpr std::size_t kMaxShards = 100000;
 /// Parses "I/N" (decimal, 0 ≤ I < N ≤ kMaxShards). Throws ConfigError naming `text`.
 ShardSpec parse_shard_spec(const std::string& text);
 
-/// The number of control periods each case asks for, all its Monte Carlo samples together (a
-/// case that cannot be configured counts one step a sample: it fails at once when run).
+/// The number of control periods each case asks for, all the Monte Carlo samples it runs
+/// together (a case that cannot be configured counts one step a sample: it fails at once).
 std::vector<long long> work_steps(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
                                   bool full);
+
+/// The unit of a shard: one Monte Carlo sample of one case (a case, without uncertainty). With
+/// 200 samples of a few cases the shards still balance; a case's samples may then run in several
+/// shards, and the merge puts them back in sample order.
+struct WorkItem {
+  std::size_t case_index = 0;  ///< among the cases given
+  std::size_t sample = 0;
+  long long steps = 0;         ///< control periods of this sample
+};
+
+/// Work items per case: the suite's Monte Carlo samples, or 1.
+std::size_t samples_per_case(const Suite& suite);
+
+/// The items of all `cases`' samples: item k is sample k % S of case k / S (S: samples_per_case).
+std::vector<WorkItem> work_items(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
+                                 bool full);
 
 /// The shard of each item: longest item first to the shard with the fewest steps so far (ties:
 /// the lower item index, the lower shard). Deterministic; each shard's total is within the
@@ -53,7 +69,8 @@ nlohmann::json build_identity();
 void write_shard_plan(std::ostream& os, const Suite& suite, const Registries& registries, const RunOptions& options,
                       std::size_t count);
 
-/// The cases of shard `spec`, their indices among all, their steps.
+/// The cases of shard `spec` (each with the samples the shard runs of it), the indices of its
+/// work items among all (increasing), their steps.
 struct ShardSelection {
   std::vector<Case> cases;
   std::vector<std::size_t> items;
@@ -62,8 +79,10 @@ struct ShardSelection {
 };
 ShardSelection select_shard(const Suite& suite, const Registries& registries, const RunOptions& options, ShardSpec spec);
 
-/// Runs shard `spec` of `suite`: the report of its items, with a "shard" block (index, count,
-/// suite_sha256, build, items: the items' indices among all, total_items, steps).
+/// Runs shard `spec` of `suite`: the runs of its items (a case's run holds only the shard's
+/// samples of it, and no Monte Carlo aggregates or pairs: those need every sample), with a
+/// "shard" block (index, count, suite_sha256, build, items: the items' indices among all,
+/// total_items, samples_per_case, steps).
 report::Report run_shard(const Suite& suite, const Registries& registries, const RunOptions& options,
                          ShardSpec spec, Progress& progress);
 

@@ -308,7 +308,7 @@ std::vector<Case> expand_cases(const Suite& s, const std::string& filter) {
         id += '/';
         id += std::to_string(seed);  // appended in two steps: GCC 12 warns (-Wrestrict) on "/" + string
       }
-      if (regexec(&re, id.c_str(), 0, nullptr, 0) == 0) out.push_back({id, t.controller, t.plant, t.reference, seed});
+      if (regexec(&re, id.c_str(), 0, nullptr, 0) == 0) out.push_back({id, t.controller, t.plant, t.reference, seed, {}});
     }
   }
   regfree(&re);

@@ -59,6 +59,9 @@ struct Case {
   std::string id;
   std::size_t controller, plant, reference;
   std::uint64_t seed;
+  /// Monte Carlo: the samples this case runs, increasing (a shard's share of them, bench/shard.hpp);
+  /// empty: all of the suite's.
+  std::vector<std::size_t> samples;
 };
 
 /// Parses and validates a suite; names are checked against `registries` (unknown names list

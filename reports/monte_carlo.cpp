@@ -1,5 +1,6 @@
 #include "reports/monte_carlo.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -87,6 +88,11 @@ void pair_runs(const Run& a, const Run& b, std::vector<PairVerdict>& out, stats:
 }
 
 }  // namespace
+
+std::string status_of_samples(const std::vector<std::string>& status) {
+  if (status.empty()) return "error";
+  return std::find(status.begin(), status.end(), "ok") != status.end() ? "ok" : status.front();
+}
 
 void summarize_samples(Report& r) {
   stats::Bootstrap bootstrap;

@@ -36,6 +36,10 @@ struct PairVerdict {
   std::map<std::string, stats::Paired> metrics;  ///< a − b per metric that has a better direction
 };
 
+/// A Monte Carlo run's status from its samples: ok if any sample is (failure_rate says how many
+/// were not), else the first sample's.
+std::string status_of_samples(const std::vector<std::string>& status);
+
 /// Fills every run's aggregates, failure rate and `metrics` (the means over its ok samples,
 /// plus failure_rate, so tables and compare read a Monte Carlo run like any other), and the
 /// report's pairs: runs whose ids differ only in the controller, with as many samples.

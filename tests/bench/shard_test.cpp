@@ -32,6 +32,16 @@ nlohmann::json uneven_suite(const std::string& name = "uneven") {
           {"sim", {{"dt_s", 5e-8}, {"seeds", {1, 2}}}}};
 }
 
+// The same with Monte Carlo: 5 drawn plants a case, 36 × 5 = 180 items, so that shards cut
+// cases and a case's samples end up in several of them; throwing_test's samples all fail.
+nlohmann::json monte_carlo_suite() {
+  nlohmann::json j = uneven_suite("uneven_mc");
+  j["uncertainty"] = {{"samples", 5},
+                      {"seed", 3},
+                      {"plant", {{"a0", {{"uniform_rel", {0.5, 1.5}}}}, {"noise_std_m", {{"uniform", {1e-11, 2e-10}}}}}}};
+  return j;
+}
+
 RunOptions quick() {
   RunOptions opt;
   opt.threads = 2;
@@ -71,6 +81,22 @@ void expect_identical_runs(const report::Report& a, const report::Report& b) {
       // Bit for bit: equal, or both without a value.
       EXPECT_TRUE(v == w || (std::isnan(v) && std::isnan(w))) << x.id << " " << k << ": " << v << " vs " << w;
     }
+  }
+}
+
+// Monte Carlo results bit for bit: every sample's status, draws and metrics, the aggregates
+// and the pairs (a double's JSON text is the shortest that reads back as itself).
+void expect_identical_samples(const report::Report& a, const report::Report& b) {
+  ASSERT_EQ(a.runs.size(), b.runs.size());
+  for (std::size_t i = 0; i < a.runs.size(); ++i) {
+    ASSERT_EQ(a.runs[i].samples.has_value(), b.runs[i].samples.has_value()) << a.runs[i].id;
+    if (a.runs[i].samples) {
+      EXPECT_EQ(report::to_json(*a.runs[i].samples).dump(), report::to_json(*b.runs[i].samples).dump()) << a.runs[i].id;
+    }
+  }
+  ASSERT_EQ(a.pairs.size(), b.pairs.size());
+  for (std::size_t i = 0; i < a.pairs.size(); ++i) {
+    EXPECT_EQ(report::to_json(a.pairs[i]).dump(), report::to_json(b.pairs[i]).dump()) << a.pairs[i].a << " vs " << a.pairs[i].b;
   }
 }
 
@@ -154,6 +180,74 @@ TEST(Merge, EqualsOneProcessBitForBitForOneToFourShards) {
   }
 }
 
+TEST(Shard, MonteCarloItemsAreSamplesBalancedBySteps) {
+  const Suite s = parse_suite(monte_carlo_suite(), "test", registries());
+  const std::vector<Case> cases = expand_cases(s, "");
+  const std::vector<WorkItem> items = work_items(s, cases, registries(), false);
+  ASSERT_EQ(items.size(), 180u);
+  EXPECT_EQ(items[7].case_index, 1u);
+  EXPECT_EQ(items[7].sample, 2u);
+  EXPECT_EQ(items[12 * 5].steps, 20000);
+  // Whole cases (5 × 20 000 steps the longest) cannot balance 4 shards to within a sample;
+  // samples can: every shard within the largest item (20 000 steps) of every other.
+  std::vector<long long> steps;
+  for (const WorkItem& w : items) steps.push_back(w.steps);
+  const std::vector<long long> totals = shard_steps(steps, 4);
+  const auto [lo, hi] = std::minmax_element(totals.begin(), totals.end());
+  EXPECT_LE(*hi - *lo, 20000);
+  // Each case's steps count all its samples (the run's estimate), or those of its share.
+  EXPECT_EQ(work_steps(s, cases, registries(), false)[0], 5 * 1000);
+  Case share = cases[0];
+  share.samples = {1, 4};
+  EXPECT_EQ(work_steps(s, {share}, registries(), false)[0], 2 * 1000);
+}
+
+TEST(Merge, MonteCarloEqualsOneProcessBitForBitForOneToFourShards) {
+  const Suite s = parse_suite(monte_carlo_suite(), "test", registries());
+  RunOptions one_thread = quick();
+  one_thread.threads = 1;
+  const report::Report one = single(s, quick());
+  ASSERT_EQ(one.runs.size(), 36u);
+  ASSERT_FALSE(one.pairs.empty());
+  for (std::size_t n = 1; n <= 4; ++n) {
+    SCOPED_TRACE(std::to_string(n) + " shards");
+    // Shards with 1 thread, the single process with 2: the count of either changes nothing.
+    std::vector<report::ShardInput> in = shards(s, one_thread, n);
+    std::size_t split = 0;  // runs that hold part of a case's samples
+    for (const auto& shard : in) {
+      for (const auto& run : shard.report.runs) split += run.samples && run.samples->status.size() < 5;
+      EXPECT_TRUE(shard.report.pairs.empty());  // a shard's runs are partial: no pairs
+    }
+    if (n > 1) {
+      EXPECT_GT(split, 0u);  // the join of a case's samples is exercised
+    }
+    std::reverse(in.begin(), in.end());
+    const report::Report merged = report::merge_shards(in);
+    expect_identical_runs(one, merged);
+    expect_identical_samples(one, merged);
+    EXPECT_EQ(merged.suite.at("as_run").at("cases"), 36);
+  }
+}
+
+TEST(Merge, MoreShardsThanItemsGivesEmptyShardsAndTheSameReport) {
+  nlohmann::json j = monte_carlo_suite();
+  j["controllers"] = {"pid", "tsm_smdo"};
+  j["plants"] = {"li2014"};
+  j["references"] = {j["references"][0]};
+  j["sim"]["seeds"] = {1};
+  j["uncertainty"]["samples"] = 2;
+  const Suite s = parse_suite(j, "test", registries());
+  const report::Report one = single(s, quick());
+  const std::vector<report::ShardInput> in = shards(s, quick(), 7);  // 4 items
+  std::size_t empty = 0;
+  for (const auto& shard : in) empty += shard.report.runs.empty();
+  EXPECT_EQ(empty, 3u);
+  const report::Report merged = report::merge_shards(in);
+  expect_identical_runs(one, merged);
+  expect_identical_samples(one, merged);
+  EXPECT_EQ(merged.pairs.size(), 1u);
+}
+
 TEST(Merge, KeepsTheHostWhereEachRunWasTimed) {
   nlohmann::json j = uneven_suite();
   j["controllers"] = {"pid"};
@@ -213,6 +307,28 @@ TEST(Merge, MissingDuplicateAndForeignShardsAreErrorsThatNameThem) {
   std::swap(foreign[0].report.shard["items"][0], foreign[1].report.shard["items"][0]);
   foreign[0].report.shard["items"][0] = foreign[1].report.shard["items"][0];
   EXPECT_THAT(message_of(foreign), ::testing::HasSubstr("is in two shards"));
+}
+
+TEST(Merge, MonteCarloShardsThatDisagreeWithTheirBlockAreRefused) {
+  const Suite s = parse_suite(monte_carlo_suite(), "test", registries());
+  const std::vector<report::ShardInput> three = shards(s, quick(), 3);
+  EXPECT_NO_THROW(report::merge_shards(three));
+  std::vector<report::ShardInput> bad = three;
+  bad[1].report.shard["samples_per_case"] = 4;
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard1.json: "));
+  bad = three;
+  for (auto& run : bad[2].report.runs) {
+    if (run.samples && run.samples->status.size() > 1) {
+      run.samples->status.pop_back();
+      break;
+    }
+  }
+  EXPECT_THAT(message_of(bad), ::testing::AllOf(::testing::HasSubstr("shard2.json: run "),
+                                                ::testing::HasSubstr("samples but the shard block gives it")));
+  bad = three;
+  auto& items = bad[0].report.shard["items"];
+  std::swap(items[0], items[1]);
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard0.json: the shard's items are not increasing"));
 }
 
 }  // namespace

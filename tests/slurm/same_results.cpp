@@ -1,6 +1,7 @@
 // same_results A.json B.json: exit 0 when the two reports hold the same results, bit for bit:
 // the same runs in the same order with the same id, status, error, parameters, step count and
-// metrics, and the same aggregates where there are any. Context and timing may differ (date,
+// metrics, the same Monte Carlo samples (every sample's status, draws and metrics, their
+// aggregates) and the same pairs between controllers. Context and timing may differ (date,
 // host, measured times). For the recipe tests: merged shards against one process.
 #include <fstream>
 #include <iostream>
@@ -26,7 +27,8 @@ bool same(const nlohmann::json& a, const nlohmann::json& b, const std::string& w
 nlohmann::json results(const nlohmann::json& run) {
   return {{"id", run.at("id")},           {"status", run.at("status")},
           {"error", run.value("error", "")}, {"params", run.at("params")},
-          {"steps", run.at("sim").at("steps")}, {"metrics", run.at("metrics")}};
+          {"steps", run.at("sim").at("steps")}, {"metrics", run.at("metrics")},
+          {"samples", run.value("samples", nlohmann::json())}};
 }
 
 }  // namespace
@@ -44,8 +46,11 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; ok && i < ra.size(); ++i) {
       ok = same(results(ra[i]), results(rb[i]), "run " + std::to_string(i) + " (" + ra[i].value("id", "?") + ")");
     }
-    ok = ok && same(a.value("aggregates", nlohmann::json()), b.value("aggregates", nlohmann::json()), "aggregates");
-    if (ok) std::cout << "same results: " << ra.size() << " runs\n";
+    ok = ok && same(a.value("pairs", nlohmann::json()), b.value("pairs", nlohmann::json()), "pairs");
+    if (ok) {
+      std::cout << "same results: " << ra.size() << " runs, " << a.value("pairs", nlohmann::json::array()).size()
+                << " pairs\n";
+    }
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::cerr << "same_results: " << e.what() << "\n";
