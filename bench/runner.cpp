@@ -1,7 +1,6 @@
 #include "bench/runner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cstring>
@@ -19,6 +18,7 @@
 #include "core/atomic_file.hpp"
 #include "core/exception_text.hpp"
 #include "core/json_file.hpp"
+#include "core/worker_pool.hpp"
 #include "reports/context.hpp"
 
 namespace ctrlbench {
@@ -308,24 +308,17 @@ report::Report run_cases(const Suite& s, const std::vector<Case>& cases, const R
   for (std::size_t first = 0; first < cases.size(); first += batch) {
     const std::size_t last = std::min(cases.size(), first + batch);
     std::vector<CaseOutput> outputs(last - first);
-    std::atomic<std::size_t> next{first};
-    auto worker = [&] {
-      for (std::size_t i = next++; i < last; i = next++) {
-        CaseOutput& o = outputs[i - first];
-        try {
-          o = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
-        } catch (...) {  // the isolation itself failed (fork, pipe, a truncated result)
-          o.run.id = cases[i].id;
-          o.run.status = "error";
-          o.run.error = current_exception_text();
-        }
-        if (!opt.timing) progress.done(cases[i].id, o.run.status, o.run.wall_s);
+    for_each_index(first, last, threads, [&](std::size_t i) {
+      CaseOutput& o = outputs[i - first];
+      try {
+        o = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
+      } catch (...) {  // the isolation itself failed (fork, pipe, a truncated result)
+        o.run.id = cases[i].id;
+        o.run.status = "error";
+        o.run.error = current_exception_text();
       }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < std::min<std::size_t>(threads, last - first); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+      if (!opt.timing) progress.done(cases[i].id, o.run.status, o.run.wall_s);
+    });
     for (std::size_t i = first; i < last; ++i) {
       CaseOutput& o = outputs[i - first];
       if (opt.timing && !o.inputs.empty()) {

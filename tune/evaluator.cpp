@@ -1,12 +1,11 @@
 #include "tune/evaluator.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "bench/simulate.hpp"
 #include "core/exception_text.hpp"
+#include "core/worker_pool.hpp"
 
 namespace ctrlbench::tune {
 namespace {
@@ -76,14 +75,8 @@ Evaluation Evaluator::operator()(const nlohmann::json& params) const {
   for (const auto& [k, v] : params.items()) cp[k] = v;
 
   std::vector<CaseOutcome> outcomes(cases_.size());
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < cases_.size(); i = next++) outcomes[i] = run_case(suite_, reg_, cs, cases_[i], cp);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::min<std::size_t>(threads_, cases_.size()); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  for_each_index(0, cases_.size(), threads_,
+                 [&](std::size_t i) { outcomes[i] = run_case(suite_, reg_, cs, cases_[i], cp); });
 
   // Reduced in case order: the same sums whatever thread ran which case.
   Evaluation e;
