@@ -94,7 +94,12 @@ std::optional<Trace> run_samples(report::Run& run, const Suite& s, const Case& c
       auto controller = reg.controllers.create(cs.name, cp);
       SimConfig sim = nominal_sim;
       sim.seed = noise_seed(u, c.seed, i);
-      if (i > 0) sim.input_samples = 0;  // timing replays sample 0's inputs
+      if (i > 0) {  // timing replays sample 0's inputs, the run keeps sample 0's trace
+        sim.input_samples = 0;
+        // One row: recording a trace that is thrown away took most of a sample's time (metrics
+        // see every step whatever the decimation).
+        sim.decimation = static_cast<int>(std::clamp(steps, 1LL, 1000000000LL));
+      }
       Trace trace = simulate_into(one, *plant, *controller, reference, sim, steps);
       if (i == 0) {
         first = std::move(trace);
