@@ -3,6 +3,7 @@
 /// The reference interface: r, ṙ, r̈ at time t, analytic (no numerical differentiation).
 
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace ctrlbench {
@@ -58,6 +59,12 @@ class Reference {
   virtual ~Reference() = default;
   /// The reference at `t` (s). Derivatives are zero where the signal jumps (a step).
   virtual RefPoint at(double t) const noexcept = 0;
+  /// The reference at t_i = (k0 + i)·dt for each i < out.size(): what the closed loop reads, a
+  /// block of periods at a time. This default is at(t_i), t_i computed as the loop does; a
+  /// reference may override it with a recurrence whose error bound it states and tests.
+  virtual void at_steps(long long k0, double dt, std::span<RefPoint> out) const noexcept {
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = at(static_cast<double>(k0 + static_cast<long long>(i)) * dt);
+  }
   /// The reference's own length, s: what a run lasts unless told otherwise.
   virtual double duration() const noexcept = 0;
   /// Set for references that are one step: step metrics apply.

@@ -58,6 +58,27 @@ RefPoint SineReference::at(double t) const noexcept {
   return {offset_ + half_ * s, half_ * w * c, -half_ * w * w * s};
 }
 
+// (c, s) → (c + c·(cos ωdt − 1) − s·sin ωdt, s + s·(cos ωdt − 1) + c·sin ωdt), with
+// cos ωdt − 1 = −2·sin²(ωdt/2): the increments are small and rounded, the phasor only once a
+// step by its addition, so a step adds about ε/2 to each component (the bound says 2ε).
+void SineReference::at_steps(long long k0, double dt, std::span<RefPoint> out) const noexcept {
+  if (out.empty()) return;
+  const double w = kTwoPi * f_;
+  const double th = w * (static_cast<double>(k0) * dt) + phase_;  // at()'s angle
+  double s = std::sin(th);
+  double c = std::cos(th);
+  const double half_turn = std::sin(0.5 * w * dt);
+  const double cos_m1 = -2.0 * half_turn * half_turn;
+  const double sin_step = std::sin(w * dt);
+  for (RefPoint& p : out) {
+    p = {offset_ + half_ * s, half_ * w * c, -half_ * w * w * s};  // at()'s expressions
+    const double dc = c * cos_m1 - s * sin_step;
+    const double ds = s * cos_m1 + c * sin_step;
+    c += dc;
+    s += ds;
+  }
+}
+
 StaircaseReference::StaircaseReference(double height, double dwell, int count)
     : height_(height), dwell_(dwell), count_(count) {
   require_in("staircase.stair_m", height, Range::any(), "m");

@@ -34,11 +34,20 @@ class HoldReference final : public Reference {
   double level_, duration_;
 };
 
+/// Error of a step of SineReference::at_steps' recurrence, in ε = 2^-52 of the amplitude.
+inline constexpr double kSineRecurrenceUlps = 2.0;
+
 /// offset + (peak_to_peak/2)·sin(2π·f·t + phase), for `periods` periods.
 class SineReference final : public Reference {
  public:
   SineReference(double peak_to_peak, double frequency, double offset, double phase, double periods);
   RefPoint at(double t) const noexcept override;
+  /// Point 0 is at(t_k0), bit for bit; each next one turns the last by ω·dt (a rotation of
+  /// the phasor, no sin or cos). Point i differs from at(t_i) by at most
+  /// kSineRecurrenceUlps·(i + 1)·ε of its amplitude (A, A·ω, A·ω² for r, ṙ, r̈), plus
+  /// at()'s own rounding of the angle, |θ_i|·ε: rounding adds up along the block, which
+  /// the next block's exact restart clears (tests/references/sine_recurrence_test.cpp).
+  void at_steps(long long k0, double dt, std::span<RefPoint> out) const noexcept override;
   double duration() const noexcept override { return periods_ / f_; }
 
  private:

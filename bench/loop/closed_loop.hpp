@@ -8,12 +8,17 @@
 /// (tests/bench/closed_loop_test.cpp).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "bench/metrics.hpp"
 #include "bench/simulate.hpp"
 
 namespace ctrlbench::loop {
+
+/// Periods of the reference read at a time (Reference::at_steps): a sine's recurrence
+/// restarts exactly at each block, which bounds its rounding (references/waveforms.hpp).
+inline constexpr long long kReferenceBlock = 64;
 
 /// Runs `n` periods from the plant's and the controller's reset state into `tr` (sized by the
 /// caller). `P` is the type of `sp.plant()` (Plant, or the concrete final type behind it).
@@ -27,9 +32,16 @@ void run(SampledPlant& sp, P& plant, C& controller, const Reference& reference, 
   int until_record = 0;
   long long k = 0;
   double y_true = plant.position();
+  std::array<RefPoint, kReferenceBlock> refs;
+  long long in_block = kReferenceBlock;
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * c.dt_s;
-    const RefPoint ref = reference.at(t);
+    if (in_block == kReferenceBlock) {
+      const auto block = static_cast<std::size_t>(std::min(kReferenceBlock, n - k));
+      reference.at_steps(k, c.dt_s, std::span<RefPoint>(refs).first(block));
+      in_block = 0;
+    }
+    const RefPoint ref = refs[in_block++];
     const Measurement m = sp.measure_with(plant);
     const Sample x{t, m.y, m.ydot, ref.r, ref.rdot, ref.rddot};
     if (until_input-- == 0 && tr.inputs.size() < c.input_samples) {

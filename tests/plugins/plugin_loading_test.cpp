@@ -58,7 +58,7 @@ TEST(Plugins, EachLoadingErrorNamesTheFileAndTheCause) {
       {"/no/such/plugin.so", "plugin /no/such/plugin.so: no such file"},
       {text.string(), "not a loadable shared library"},
       {PLUGIN_no_entry, "not a ctrlbench plugin (no entry point ctrlbench_plugin_register"},
-      {PLUGIN_abi_mismatch, "built for plugin ABI version 999, this ctrlbench has version 1"},
+      {PLUGIN_abi_mismatch, "built for plugin ABI version 999, this ctrlbench has version 2"},
       {PLUGIN_duplicate, "controller 'pid' from " + std::string(PLUGIN_duplicate) + " is already registered (from built-in)"},
   };
   for (const auto& [path, message] : cases) {

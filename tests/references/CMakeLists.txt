@@ -1,1 +1,1 @@
-ctrlbench_test(references_tests references_test.cpp)
+ctrlbench_test(references_tests references_test.cpp sine_recurrence_test.cpp)
