@@ -101,8 +101,9 @@ void add_run(CLI::App& sub, CliState& state) {
                  "with --isolate: seconds a case may take before it is killed (status timeout)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub.add_option("--shard", args->shard, "run shard I/N only (0 <= I < N): a deterministic part of the cases, "
-                                         "balanced by steps; merge the N shard reports with `ctrlbench merge`");
+  sub.add_option("--shard", args->shard, "run shard I/N only (0 <= I < N): a deterministic part of the work items "
+                                         "(cases x Monte Carlo samples), balanced by steps; merge the N shard "
+                                         "reports with `ctrlbench merge`");
   sub.add_option("--list-shards", args->list_shards, "print the items and steps of each of N shards, and run nothing")
       ->check(CLI::Range(std::size_t{1}, kMaxShards));
   sub.add_option("--max-steps", args->max_steps, "refuse a run of more control periods than this, all cases "
