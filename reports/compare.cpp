@@ -5,12 +5,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
+
+#include "reports/stats/shift.hpp"
 
 namespace ctrlbench::report {
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The id names a case by its labels; parameters are what may change between two reports.
 std::string key_of(const Run& r) { return r.id + "|" + std::to_string(r.seed); }
@@ -79,6 +85,69 @@ void judge_instructions(const Run& b, double next, double base, const char* what
     ch.verdict = next > base ? "regressed" : "improved";
   }
   c.changes.push_back(ch);
+}
+
+// Sample i of both sets is the same plant and noise: the same uncertainty seed and count
+// (the run's id and seed are matched already) and the same draws, which a changed
+// "uncertainty" block with the same seed would not give.
+bool same_draws(const SampleSet& a, const SampleSet& b) {
+  return a.seed == b.seed && a.status.size() == b.status.size() && a.drawn == b.drawn;
+}
+
+// Sample i's value of `metric` as judged (|x| for a signed error whose size counts), NaN where
+// it does not enter: a sample not ok, or without a value. failure_rate's value is the sample's
+// failure, 1 or 0, over every sample.
+double sample_value(const SampleSet& s, const std::vector<double>* values, std::size_t i, Direction d) {
+  if (!values) return s.status[i] != "ok" ? 1.0 : 0.0;
+  const double x = (*values)[i];
+  if (s.status[i] != "ok" || !std::isfinite(x)) return kNaN;
+  return d == Direction::abs_lower ? std::abs(x) : x;
+}
+
+// The shift of `metric` between two Monte Carlo runs, paired where they drew the same samples;
+// none where a run has no samples of it or a side has fewer than two values (the means judge).
+std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, const std::string& metric, const Rule& rule) {
+  if (!b.samples || !n.samples) return std::nullopt;
+  const SampleSet &sb = *b.samples, &sn = *n.samples;
+  const std::vector<double>*vb = nullptr, *vn = nullptr;
+  if (metric != "failure_rate") {
+    const auto ib = sb.metrics.find(metric), in = sn.metrics.find(metric);
+    if (ib == sb.metrics.end() || in == sn.metrics.end()) return std::nullopt;
+    vb = &ib->second;
+    vn = &in->second;
+  }
+  const double alpha = std::clamp(rule.alpha, 1e-12, 0.5);
+  std::vector<double> xb, xn;
+  stats::Shift shift;
+  if (same_draws(sb, sn)) {
+    for (std::size_t i = 0; i < sb.status.size(); ++i) {
+      const double x = sample_value(sb, vb, i, rule.direction), y = sample_value(sn, vn, i, rule.direction);
+      if (std::isnan(x) || std::isnan(y)) continue;
+      xb.push_back(x);
+      xn.push_back(y);
+    }
+    shift = stats::paired_shift(xb, xn, alpha);
+  } else {
+    for (std::size_t i = 0; i < sb.status.size(); ++i) {
+      if (const double x = sample_value(sb, vb, i, rule.direction); !std::isnan(x)) xb.push_back(x);
+    }
+    for (std::size_t i = 0; i < sn.status.size(); ++i) {
+      if (const double y = sample_value(sn, vn, i, rule.direction); !std::isnan(y)) xn.push_back(y);
+    }
+    shift = stats::welch_shift(xb, xn, alpha);
+  }
+  if (!shift.defined()) return std::nullopt;
+  return shift;
+}
+
+// Whether next is worse than base by `rule`'s direction (values already |x| for abs_lower).
+bool worse(const Rule& rule, double base, double next) {
+  switch (rule.direction) {
+    case Direction::lower: return next > base;
+    case Direction::higher: return next < base;
+    case Direction::abs_lower: return std::abs(next) > std::abs(base);
+    default: return true;  // two_sided: any change
+  }
 }
 
 }  // namespace
@@ -217,6 +286,7 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
     seen[key_of(b)] = true;
     ++c.matched;
     diff_params(b, n, c.param_changes);
+    if (b.samples && n.samples) ++(same_draws(*b.samples, *n.samples) ? c.paired_runs : c.unpaired_runs);
     if (scope != Scope::timing && scope != Scope::instructions) {
       if (b.status != n.status) {
         Change ch{b.id, "status (" + b.status + " -> " + n.status + ")", 0, 0, 0, 0, 1, ""};
@@ -240,6 +310,31 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
           continue;
         }
         if (bi == b.metrics.end() || ni == n.metrics.end()) continue;  // new, or a status change already judged
+        if (const auto shift = sample_shift(b, n, name, *rule)) {
+          // A Monte Carlo mean: a shift counts when its interval excludes 0 (not noise) and it
+          // exceeds the tolerance (not the last bits).
+          const double tol = std::max(rule->abs_tol, rule->rel_tol * std::abs(shift->base_mean));
+          if (std::abs(shift->diff) <= tol) continue;
+          if (!shift->excludes_zero()) {
+            ++c.within_noise;
+            continue;
+          }
+          const double x = shift->base_mean, y = shift->next_mean;
+          Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
+          ch.rule = shift->paired ? "paired" : "unpaired";
+          ch.ci_lo = shift->ci.lo;
+          ch.ci_hi = shift->ci.hi;
+          ch.ci_level = 1 - std::clamp(rule->alpha, 1e-12, 0.5);
+          // |x| already for abs_lower: up is worse for every direction but higher.
+          const bool worse_shift = rule->direction == Direction::higher
+                                       ? shift->diff < 0
+                                       : rule->direction == Direction::two_sided || shift->diff > 0;
+          ch.verdict = rule->direction == Direction::informational ? "changed"
+                       : worse_shift                                 ? "regressed"
+                                                                     : "improved";
+          c.changes.push_back(ch);
+          continue;
+        }
         const double x = bi->second, y = ni->second;
         Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
         if (std::isnan(x) || std::isnan(y)) {  // a value appeared or vanished (a step that stopped settling)
@@ -254,11 +349,7 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
           c.changes.push_back(ch);
           continue;
         }
-        const bool worse = rule->direction == Direction::lower       ? y > x
-                           : rule->direction == Direction::higher    ? y < x
-                           : rule->direction == Direction::abs_lower ? std::abs(y) > std::abs(x)
-                                                                     : true;  // two_sided: any change
-        ch.verdict = worse ? "regressed" : "improved";
+        ch.verdict = worse(*rule, x, y) ? "regressed" : "improved";
         c.changes.push_back(ch);
       }
     }
@@ -307,6 +398,14 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
     }
     os << "\n";
   }
+  if (c.paired_runs + c.unpaired_runs > 0) {
+    std::snprintf(line, sizeof line,
+                  "%sMonte Carlo runs: accuracy judged by the interval of each mean's shift (a change: the interval "
+                  "excludes 0 and the shift exceeds the tolerance), paired on the same draws for %zu run(s), unpaired "
+                  "(Welch) for %zu; %zu shift(s) beyond tolerance were within the noise.%s\n\n",
+                  md ? "*" : "", c.paired_runs, c.unpaired_runs, c.within_noise, md ? "*" : "");
+    os << line;
+  }
   if (c.changes.empty()) {
     os << "no metric changed beyond the policy's tolerances\n";
   } else {
@@ -315,8 +414,15 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
       char norm[32] = "-";
       if (ch.normalized_ratio > 0) std::snprintf(norm, sizeof norm, "%.3f", ch.normalized_ratio);
       const char* fmt = md ? "| %s | %s | %.6g | %.6g | %.4g | %s | %s |\n" : "%-34s %-28s %12.6g %12.6g %8.4g %10s  %s\n";
+      std::string verdict = ch.verdict;
+      if (ch.rule != "means") {
+        char ci[128];
+        std::snprintf(ci, sizeof ci, " (%s %.4g %% CI of the shift [%.4g, %.4g])", ch.rule.c_str(), 100 * ch.ci_level,
+                      ch.ci_lo, ch.ci_hi);
+        verdict += ci;
+      }
       std::snprintf(line, sizeof line, fmt, ch.id.c_str(), ch.metric.c_str(), ch.base, ch.next, ch.ratio, norm,
-                    ch.verdict.c_str());
+                    verdict.c_str());
       os << line;
     }
   }
@@ -350,7 +456,11 @@ nlohmann::json to_json(const Comparison& c) {
   for (const auto& ch : c.changes) {
     changes.push_back({{"id", ch.id}, {"metric", ch.metric}, {"base", ch.base}, {"new", ch.next},
                        {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
-                       {"verdict", ch.verdict}, {"kind", ch.kind}});
+                       {"verdict", ch.verdict}, {"kind", ch.kind}, {"rule", ch.rule}});
+    if (ch.rule != "means") {
+      changes.back()["ci"] = {ch.ci_lo, ch.ci_hi};
+      changes.back()["ci_level"] = ch.ci_level;
+    }
   }
   nlohmann::json params = nlohmann::json::array();
   for (const auto& p : c.param_changes) {
@@ -358,7 +468,9 @@ nlohmann::json to_json(const Comparison& c) {
   }
   return {{"changes", changes}, {"param_changes", params}, {"matched", c.matched}, {"missing", c.missing},
           {"added", c.added}, {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems},
-          {"regressed", c.regressed()}, {"alarms", c.alarms()}};
+          {"regressed", c.regressed()}, {"alarms", c.alarms()},
+          {"monte_carlo", {{"paired_runs", c.paired_runs}, {"unpaired_runs", c.unpaired_runs},
+                           {"within_noise", c.within_noise}}}};
 }
 
 }  // namespace ctrlbench::report

@@ -7,7 +7,10 @@
 /// two runs' per-step time sketches together with a minimum effect size, so a rerun of the
 /// same binary does not alarm. Instruction counts (`ctrlbench cost`) are exact for one binary
 /// and get a tight relative tolerance (+2 % by default): the speed gate that a CI runner's
-/// noise cannot trip. Each alarm says which of the three kinds fired.
+/// noise cannot trip. Each alarm says which of the three kinds fired. A Monte Carlo run
+/// (schema 2) is judged on its samples: a metric regresses when the (1 − alpha) interval of
+/// its mean's shift excludes 0 and the shift exceeds the tolerance, the interval paired when
+/// both reports drew the same samples and Welch's otherwise (reports/stats/shift.hpp).
 
 #include <ostream>
 #include <string>
@@ -26,7 +29,8 @@ struct Rule {
   Direction direction = Direction::lower;
   double rel_tol = 1e-6;     ///< accuracy: |new − base| ≤ max(abs_tol, rel_tol·|base|) is no change
   double abs_tol = 0.0;
-  double alpha = 1e-3;       ///< timing: significance of the Mann-Whitney test
+  double alpha = 1e-3;       ///< timing: significance of the Mann-Whitney test; Monte Carlo
+                             ///< accuracy: the shift's interval has level 1 − alpha
   double min_effect = 0.2;   ///< timing: and a mean ratio beyond 1 ± min_effect
 };
 
@@ -49,6 +53,11 @@ struct Change {
   double p_value = 1;           ///< timing
   std::string verdict;          ///< regressed | improved | changed (informational metrics)
   std::string kind = "accuracy";  ///< accuracy | wall_time | instructions: which test judged it
+  /// Which rule judged an accuracy change: "means" (one value a side: the tolerance alone),
+  /// "paired" or "unpaired" (Monte Carlo: the interval of the shift, then the tolerance).
+  std::string rule = "means";
+  double ci_lo = 0, ci_hi = 0;  ///< paired, unpaired: the interval of next − base
+  double ci_level = 0;          ///< its level, 1 − alpha
 };
 
 /// A parameter of a matched run that differs between the reports, or the registered name of
@@ -72,6 +81,9 @@ struct Comparison {
   /// duplicate runs, a metric of the base missing from the new report, a metric no rule
   /// covers, no run matched at all. Each fails the gate, as does a missing run.
   std::vector<std::string> problems;
+  /// Monte Carlo runs matched with samples on both sides, by the interval that judged them,
+  /// and the shifts beyond tolerance whose interval held 0 (noise, not listed as changes).
+  std::size_t paired_runs = 0, unpaired_runs = 0, within_noise = 0;
   bool regressed() const;
   /// The kinds (Change::kind) with a regression, and "problems" for what could not be
   /// judged; empty when nothing regressed.
