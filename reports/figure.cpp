@@ -64,6 +64,7 @@ std::string style(const Series& s) {
   switch (s.style) {
     case Series::Style::dashed: return "with lines lw " + width + " dt 2";
     case Series::Style::points: return "with linespoints lw " + width + " pt 7";
+    case Series::Style::markers: return "with points pt 7 ps " + width;
     case Series::Style::line: break;
   }
   return "with lines lw " + width;

@@ -22,7 +22,7 @@ namespace ctrlbench::report {
 struct Series {
   std::string title;   ///< legend entry: any text
   std::string colour;  ///< "#RRGGBB"
-  enum class Style { line, dashed, points } style = Style::line;
+  enum class Style { line, dashed, points, markers } style = Style::line;  ///< points: joined; markers: not
   double width = 1.5;
   std::vector<double> x, y;  ///< NaN in y: a gap in the line
 };

@@ -1,6 +1,7 @@
 #include "reports/html_report.hpp"
 
 #include "reports/figure.hpp"
+#include "reports/monte_carlo_figures.hpp"
 #include "reports/run_table.hpp"
 #include "reports/timing_cdf.hpp"
 #include "reports/tuning_figure.hpp"
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -134,6 +136,68 @@ void write_bode(const std::vector<const Run*>& runs, ColourOf& colour_of, const 
        << "<figure><img src=\"fig/" << stem << "_bode_phase.svg\" alt=\"Bode plot, phase\"></figure>\n";
 }
 
+std::string percent(double share) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f %%", 100 * share);
+  return std::isnan(share) ? std::string("–") : std::string(buf);
+}
+
+// A reference's Monte Carlo runs: per metric column the distribution over the samples, the
+// win rates of the controllers on each plant in the headline metric, and that metric against
+// the drawn parameter that moves it most.
+template <class ColourOf>
+void write_monte_carlo(const Report& r, const std::vector<const Run*>& runs, ColourOf& colour_of, const fs::path& fig,
+                       const std::string& stem, std::ostream& body) {
+  if (std::none_of(runs.begin(), runs.end(), [](const Run* run) { return run->samples.has_value(); })) return;
+  const std::function<std::string(const std::string&)> colour = [&](const std::string& c) { return colour_of(c); };
+  body << "<h3>Monte Carlo: the distribution over the samples</h3>\n<div class=\"panels\">\n";
+  for (const std::string_view key : metric_columns(runs)) {
+    if (key == "failure_rate") continue;  // one share a run, no distribution
+    const Figure f = ecdf_figure(runs, std::string(key), colour);
+    if (f.series.empty()) continue;
+    const std::string file = stem + "_ecdf_" + std::string(key) + ".svg";
+    draw_svg(f, fig / file);
+    body << "<figure><img src=\"fig/" << file << "\" alt=\"distribution of " << key << "\"></figure>\n";
+  }
+  body << "</div>\n";
+  const std::string headline = headline_metric(runs);
+  const char* header = metric(headline).header;
+  for (const WinMatrix& m : win_matrices(r, runs, headline)) {
+    body << "<p>Win rates in " << html_escape(header) << " on " << html_escape(m.group.substr(1))
+         << ": the share of the samples (the same plant and noise for both) where the row's controller is better "
+            "than the column's; row against column, column against row and ties add up to 100 %.</p>\n<table><tr><th>"
+            "wins against</th>";
+    for (const std::string& label : m.labels) body << "<th>" << html_escape(label) << "</th>";
+    body << "</tr>\n";
+    for (std::size_t i = 0; i < m.labels.size(); ++i) {
+      body << "<tr><td>" << html_escape(m.labels[i]) << "</td>";
+      for (std::size_t j = 0; j < m.labels.size(); ++j) {
+        const double w = m.win[i][j];
+        // Shaded from white (never wins) to the page's blue (always wins).
+        const int shade = std::isnan(w) ? 255 : static_cast<int>(255 - 120 * w);
+        body << "<td style=\"background:rgb(" << shade << "," << shade << ",255)\">" << percent(w);
+        if (m.tie[i][j] > 0) body << " (" << percent(m.tie[i][j]) << " ties)";
+        body << "</td>";
+      }
+      body << "</tr>\n";
+    }
+    body << "</table>\n";
+  }
+  if (const std::optional<Influence> inf = most_influential(runs, headline)) {
+    const std::string file = stem + "_influence.svg";
+    draw_svg(influence_figure(runs, headline, inf->parameter, colour), fig / file);
+    char rho[32];
+    body << "<p>" << html_escape(header) << " against the drawn parameter with the largest mean |Spearman rank "
+         << "correlation| with it over the runs:";
+    for (const auto& [parameter, mean_abs_rho] : inf->all) {
+      std::snprintf(rho, sizeof rho, "%.2f", mean_abs_rho);
+      body << " " << html_escape(parameter) << " " << rho << (parameter == inf->parameter ? " (shown)" : "") << ";";
+    }
+    body << "</p>\n<figure><img src=\"fig/" << file << "\" alt=\"" << html_escape(headline) << " against "
+         << html_escape(inf->parameter) << "\"></figure>\n";
+  }
+}
+
 }  // namespace
 
 // Odd, so that a signal alternating every sample (a sampled sliding mode's u) shows as the
@@ -201,6 +265,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       }
     }
     body << "</table>\n";
+    write_monte_carlo(r, runs, colour_of, fig, file_stem(ref), body);
     write_bode(runs, colour_of, fig, file_stem(ref), body);
     if (curves.empty()) {
       body << "<p>No traces for this reference.</p></section>\n";

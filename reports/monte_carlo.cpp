@@ -41,12 +41,6 @@ Direction direction_of(const std::string& name) {
   return m ? m->direction : Direction::lower;
 }
 
-// The id without its controller: runs that share it ran the same plants and noise.
-std::string without_controller(const std::string& id) {
-  const auto slash = id.find('/');
-  return slash == std::string::npos ? id : id.substr(slash);
-}
-
 void summarize_run(Run& run, stats::Bootstrap& bootstrap) {
   SampleSet& s = *run.samples;
   const std::size_t count = s.status.size();
@@ -94,6 +88,11 @@ std::string status_of_samples(const std::vector<std::string>& status) {
   return std::find(status.begin(), status.end(), "ok") != status.end() ? "ok" : status.front();
 }
 
+std::string pair_group(const std::string& id) {
+  const auto slash = id.find('/');
+  return slash == std::string::npos ? id : id.substr(slash);
+}
+
 void summarize_samples(Report& r) {
   stats::Bootstrap bootstrap;
   for (Run& run : r.runs) {
@@ -105,7 +104,7 @@ void summarize_samples(Report& r) {
     if (!a.samples) continue;
     for (std::size_t j = i + 1; j < r.runs.size(); ++j) {
       const Run& b = r.runs[j];
-      if (!b.samples || without_controller(a.id) != without_controller(b.id) || a.samples->seed != b.samples->seed ||
+      if (!b.samples || pair_group(a.id) != pair_group(b.id) || a.samples->seed != b.samples->seed ||
           a.samples->status.size() != b.samples->status.size()) {
         continue;
       }

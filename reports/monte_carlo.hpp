@@ -40,6 +40,10 @@ struct PairVerdict {
 /// were not), else the first sample's.
 std::string status_of_samples(const std::vector<std::string>& status);
 
+/// The id without its controller ("/plant/reference[/seed]"): the runs that share it ran the
+/// same plants and noise, and are paired.
+std::string pair_group(const std::string& id);
+
 /// Fills every run's aggregates, failure rate and `metrics` (the means over its ok samples,
 /// plus failure_rate, so tables and compare read a Monte Carlo run like any other), and the
 /// report's pairs: runs whose ids differ only in the controller, with as many samples.
