@@ -5,30 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/csv_line.hpp"
 #include "reports/export_csv.hpp"
 
 namespace ctrlbench {
 namespace {
-
-// An RFC 4180 line: quoted fields may hold commas and doubled quotes.
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char ch = line[i];
-    if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      out.back() += '"';
-      ++i;
-    } else if (ch == '"') {
-      quoted = !quoted;
-    } else if (ch == ',' && !quoted) {
-      out.emplace_back();
-    } else {
-      out.back() += ch;
-    }
-  }
-  return out;
-}
 
 report::Run run(const std::string& id, bool monte_carlo) {
   report::Run r;
@@ -59,7 +40,7 @@ TEST(ExportCsv, ReadsBackOneRowPerRunAndSampleWithTheReportsDoubles) {
   std::istringstream in(os.str());
   std::string line;
   std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) rows.push_back(split(line));
+  while (std::getline(in, line)) rows.push_back(ctrlbench::testing::csv_fields(line));
   ASSERT_EQ(rows.size(), 4u);  // header, two samples, one nominal run
   const std::vector<std::string> header{"id", "controller", "plant", "reference", "seed", "sample", "status",
                                         "drawn.k", "iae", "rmse_m", "settling_time_s"};

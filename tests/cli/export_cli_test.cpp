@@ -1,0 +1,85 @@
+// ctrlbench export as a user runs it: a small Monte Carlo suite run, its report exported as
+// CSV and read back, a row per run and sample holding the report's values bit for bit.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "../common/csv_line.hpp"
+#include "../common/ctrlbench_command.hpp"
+#include "../common/scratch_dir.hpp"
+#include "reports/report.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ctrlbench::testing::run_ctrlbench;
+
+// A cell as the report's number: empty is NaN (null in the report).
+double cell_value(const std::string& cell) { return cell.empty() ? std::nan("") : std::strtod(cell.c_str(), nullptr); }
+
+bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+TEST(ExportCli, ARowPerRunAndSampleWithTheReportsValues) {
+  const ctrlbench::testing::ScratchDir scratch("export_cli");
+  const fs::path& dir = scratch.path();
+  constexpr int kSamples = 6;
+  std::ofstream(dir / "mc.json") << R"({"name": "mc", "controllers": ["pid", "bl_smc"], "plants": ["linear2"],
+    "references": [{"name": "step", "params": {"amplitude_m": 1e-6, "duration_s": 2e-3}}],
+    "sim": {"dt_s": 1e-5},
+    "uncertainty": {"samples": 6, "seed": 3, "plant": {"a0": {"uniform_rel": [0.8, 1.2]}}}})";
+  const auto ran = run_ctrlbench("run " + scratch.file("mc.json") + " --no-timing -o " + scratch.file("r.json"));
+  ASSERT_EQ(ran.code, 0) << ran.output;
+  const auto exported = run_ctrlbench("export " + scratch.file("r.json") + " -o " + scratch.file("r.csv"));
+  ASSERT_EQ(exported.code, 0) << exported.output;
+  const ctrlbench::report::Report r = ctrlbench::report::read_report(dir / "r.json");
+  ASSERT_EQ(r.runs.size(), 2u);
+
+  std::ifstream is(dir / "r.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(is, line));
+  const std::vector<std::string> header = ctrlbench::testing::csv_fields(line);
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
+  ASSERT_TRUE(column.count("drawn.a0"));
+  ASSERT_TRUE(column.count("rmse_m"));
+  std::size_t rows = 0, values = 0;
+  while (std::getline(is, line)) {
+    const std::vector<std::string> row = ctrlbench::testing::csv_fields(line);
+    ASSERT_EQ(row.size(), header.size()) << line;
+    ++rows;
+    const auto run = std::find_if(r.runs.begin(), r.runs.end(), [&](const auto& x) { return x.id == row[0]; });
+    ASSERT_NE(run, r.runs.end()) << row[0];
+    ASSERT_TRUE(run->samples.has_value());
+    const auto& s = *run->samples;
+    const auto i = static_cast<std::size_t>(std::stoul(row[column.at("sample")]));
+    ASSERT_LT(i, s.status.size());
+    EXPECT_EQ(row[column.at("controller")], run->controller);
+    EXPECT_EQ(row[column.at("status")], s.status[i]);
+    EXPECT_EQ(cell_value(row[column.at("drawn.a0")]), s.drawn.at("a0")[i]);  // 17 digits: the same double
+    for (const auto& [name, per_sample] : s.metrics) {
+      ASSERT_TRUE(column.count(name)) << name;
+      EXPECT_TRUE(same(cell_value(row[column.at(name)]), per_sample[i])) << name << " of " << row[0] << " sample " << i;
+      ++values;
+    }
+  }
+  EXPECT_EQ(rows, r.runs.size() * kSamples);
+  EXPECT_GT(values, rows * 10);  // every metric of every sample was checked, not a few
+
+  // Standard output gives the same table; a missing report is a usage error.
+  const auto to_stdout = run_ctrlbench("export " + scratch.file("r.json"));
+  std::ifstream again(dir / "r.csv");
+  std::stringstream file;
+  file << again.rdbuf();
+  EXPECT_EQ(to_stdout.output, file.str());
+  EXPECT_EQ(run_ctrlbench("export " + scratch.file("none.json")).code, 2);
+}
+
+}  // namespace
