@@ -132,6 +132,10 @@ SampleSet samples_from_json(const nlohmann::json& j) {
   SampleSet s;
   s.seed = j.at("seed").get<std::uint64_t>();
   const auto count = j.at("count").get<std::size_t>();
+  if (count > kMaxSamplesPerRun) {
+    throw std::runtime_error("samples.count: " + std::to_string(count) + ", more than the " +
+                             std::to_string(kMaxSamplesPerRun) + " a run may have");
+  }
   s.status = j.at("status").get<std::vector<std::string>>();
   if (s.status.size() != count) throw std::runtime_error("samples.status: expected " + std::to_string(count) + " statuses");
   for (const auto& [k, v] : j.at("drawn").items()) s.drawn[k] = numbers(v, count, "drawn." + k);

@@ -5,6 +5,7 @@
 /// between controllers run on the same plants. Everything but the per-sample values is
 /// computed from them by `summarize_samples`, so a merge of shards recomputes it bit for bit.
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -18,6 +19,11 @@ namespace ctrlbench::report {
 
 struct Run;
 struct Report;
+
+/// The most samples a run may have (a suite's uncertainty.samples is bounded by it). A report
+/// reader refuses more: summarize_samples' bootstrap holds 2000 resample counts a sample
+/// (80 MB at the bound), so an unbounded count in a report of a stranger's would exhaust memory.
+inline constexpr std::size_t kMaxSamplesPerRun = 10000;
 
 /// A run's Monte Carlo samples: sample i is the plant drawn for i with i's noise.
 struct SampleSet {
@@ -50,7 +56,8 @@ std::string pair_group(const std::string& id);
 void summarize_samples(Report& r);
 
 nlohmann::json to_json(const SampleSet& s);
-/// Throws std::runtime_error naming the key for arrays whose length is not the sample count.
+/// Throws std::runtime_error naming the key for arrays whose length is not the sample count,
+/// and for a count beyond kMaxSamplesPerRun.
 SampleSet samples_from_json(const nlohmann::json& j);
 nlohmann::json to_json(const PairVerdict& p);
 PairVerdict pair_from_json(const nlohmann::json& j);

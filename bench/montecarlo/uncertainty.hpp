@@ -17,11 +17,13 @@
 #include <nlohmann/json.hpp>
 
 #include "core/params.hpp"
+#include "reports/monte_carlo.hpp"
 
 namespace ctrlbench {
 
-/// The most samples a case may have: the report keeps every sample's metrics.
-inline constexpr long long kMaxSamples = 10000;
+/// The most samples a case may have: the report keeps every sample's metrics, and its reader
+/// takes no more.
+inline constexpr long long kMaxSamples = static_cast<long long>(report::kMaxSamplesPerRun);
 /// The most sample runs (cases × samples) a suite may have: bounds the report's size
 /// (some 30 metrics of ~20 bytes each a sample run: ~300 MB at the bound).
 inline constexpr long long kMaxSampleRuns = 500000;

@@ -127,5 +127,27 @@ TEST(MonteCarloReport, AReaderRefusesSamplesOfTheWrongLengthOrPairsOfUnknownRuns
   EXPECT_THROW(report::from_json(j, "mc.json"), std::runtime_error);
 }
 
+// A stranger's report cannot make the bootstrap of a merge or a compare allocate without
+// bound: one sample past the bound is refused before any array is read; the bound itself is
+// read (and every suite's samples are bounded by it).
+TEST(MonteCarloReport, AReaderRefusesMoreSamplesThanARunMayHave) {
+  constexpr std::size_t n = report::kMaxSamplesPerRun;
+  nlohmann::json j = report::to_json(with_samples());
+  nlohmann::json& s = j["runs"][0]["samples"];
+  s["count"] = n;
+  s["status"] = std::vector<std::string>(n, "ok");
+  s["drawn"]["k"] = std::vector<double>(n, 1.0);
+  s["metrics"]["rmse_m"] = std::vector<double>(n, 1e-9);
+  EXPECT_EQ(report::from_json(j, "mc.json").runs[0].samples->status.size(), n);
+  s["count"] = n + 1;
+  s["status"].push_back("ok");
+  try {
+    report::from_json(j, "mc.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("samples.count: 10001, more than the 10000 a run may have"));
+  }
+}
+
 }  // namespace
 }  // namespace ctrlbench
