@@ -28,7 +28,7 @@
 namespace ctrlbench {
 
 /// Bumped whenever a change of these headers breaks plugins built against older ones.
-inline constexpr int kPluginAbiVersion = 2;  // 2: Reference::at_steps
+inline constexpr int kPluginAbiVersion = 2;  // 2: Reference::at_steps and reads_in_blocks
 
 /// What a plugin's entry point receives: the registries, and the origin (the plugin's file)
 /// that every entry it adds is listed with.

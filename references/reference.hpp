@@ -65,6 +65,10 @@ class Reference {
   virtual void at_steps(long long k0, double dt, std::span<RefPoint> out) const noexcept {
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = at(static_cast<double>(k0 + static_cast<long long>(i)) * dt);
   }
+  /// True for a reference whose at_steps is cheaper than at() period by period (it overrides
+  /// it): only then does the closed loop read blocks. Through the default, a block costs the
+  /// same at() calls plus a buffer's stores and loads (some 25 instructions a period).
+  virtual bool reads_in_blocks() const noexcept { return false; }
   /// The reference's own length, s: what a run lasts unless told otherwise.
   virtual double duration() const noexcept = 0;
   /// Set for references that are one step: step metrics apply.

@@ -48,6 +48,7 @@ class SineReference final : public Reference {
   /// at()'s own rounding of the angle, |θ_i|·ε: rounding adds up along the block, which
   /// the next block's exact restart clears (tests/references/sine_recurrence_test.cpp).
   void at_steps(long long k0, double dt, std::span<RefPoint> out) const noexcept override;
+  bool reads_in_blocks() const noexcept override { return true; }
   double duration() const noexcept override { return periods_ / f_; }
 
  private:

@@ -20,11 +20,10 @@ namespace ctrlbench::loop {
 /// restarts exactly at each block, which bounds its rounding (references/waveforms.hpp).
 inline constexpr long long kReferenceBlock = 64;
 
-/// Runs `n` periods from the plant's and the controller's reset state into `tr` (sized by the
-/// caller). `P` is the type of `sp.plant()` (Plant, or the concrete final type behind it).
-template <class C, class P>
-void run(SampledPlant& sp, P& plant, C& controller, const Reference& reference, const SimConfig& c, long long n,
-         const NominalModel& model, MetricsAccumulator* metrics, Trace& tr) {
+/// The loop, reading the reference a block at a time (`Blocks`) or one at() a period.
+template <bool Blocks, class C, class P>
+void run_reading(SampledPlant& sp, P& plant, C& controller, const Reference& reference, const SimConfig& c,
+                 long long n, const NominalModel& model, MetricsAccumulator* metrics, Trace& tr) {
   std::vector<double> probe_values(tr.probe_names.size());
   const auto want = static_cast<long long>(c.input_samples);
   const long long input_stride = want > 0 ? std::max(1LL, (n + want - 1) / want) : n + 1;
@@ -32,16 +31,21 @@ void run(SampledPlant& sp, P& plant, C& controller, const Reference& reference, 
   int until_record = 0;
   long long k = 0;
   double y_true = plant.position();
-  std::array<RefPoint, kReferenceBlock> refs;
-  long long in_block = kReferenceBlock;
+  [[maybe_unused]] std::array<RefPoint, Blocks ? kReferenceBlock : 1> refs;
+  [[maybe_unused]] long long in_block = kReferenceBlock;
   for (; k < n; ++k) {
     const double t = static_cast<double>(k) * c.dt_s;
-    if (in_block == kReferenceBlock) {
-      const auto block = static_cast<std::size_t>(std::min(kReferenceBlock, n - k));
-      reference.at_steps(k, c.dt_s, std::span<RefPoint>(refs).first(block));
-      in_block = 0;
+    RefPoint ref;
+    if constexpr (Blocks) {
+      if (in_block == kReferenceBlock) {
+        const auto block = static_cast<std::size_t>(std::min(kReferenceBlock, n - k));
+        reference.at_steps(k, c.dt_s, std::span<RefPoint>(refs).first(block));
+        in_block = 0;
+      }
+      ref = refs[in_block++];
+    } else {
+      ref = reference.at(t);  // at_steps' default computes t_i as here: the same bits
     }
-    const RefPoint ref = refs[in_block++];
     const Measurement m = sp.measure_with(plant);
     const Sample x{t, m.y, m.ydot, ref.r, ref.rdot, ref.rddot};
     if (until_input-- == 0 && tr.inputs.size() < c.input_samples) {
@@ -83,6 +87,18 @@ void run(SampledPlant& sp, P& plant, C& controller, const Reference& reference, 
     }
   }
   tr.steps = k;
+}
+
+/// Runs `n` periods from the plant's and the controller's reset state into `tr` (sized by the
+/// caller). `P` is the type of `sp.plant()` (Plant, or the concrete final type behind it).
+template <class C, class P>
+void run(SampledPlant& sp, P& plant, C& controller, const Reference& reference, const SimConfig& c, long long n,
+         const NominalModel& model, MetricsAccumulator* metrics, Trace& tr) {
+  if (reference.reads_in_blocks()) {
+    run_reading<true>(sp, plant, controller, reference, c, n, model, metrics, tr);
+  } else {
+    run_reading<false>(sp, plant, controller, reference, c, n, model, metrics, tr);
+  }
 }
 
 }  // namespace ctrlbench::loop

@@ -95,6 +95,10 @@ TEST(ReferenceAtSteps, DefaultIsAtOnTheLoopsTimes) {
     EXPECT_EQ(out[i].r, stairs.at(t).r) << i;
   }
   EXPECT_NE(out.front().r, out.back().r);  // the block spans the stair at 10 ms
+  // and the loop reads it one at() a period: a block through the default only adds the
+  // buffer's stores and loads.
+  EXPECT_FALSE(stairs.reads_in_blocks());
+  EXPECT_TRUE(SineReference(4e-6, 10, 0, 0, 2.0).reads_in_blocks());
 }
 
 }  // namespace
