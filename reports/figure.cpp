@@ -96,6 +96,7 @@ std::string script(const Figure& f) {
      << "set xlabel " << gnuplot_string(f.xlabel) << " noenhanced\n"
      << "set ylabel " << gnuplot_string(f.ylabel) << " noenhanced\n";
   if (f.log_x) gp << "set logscale x\n";
+  if (f.x_ticks_significant) gp << "set format x '%.3g'\n";
   if (f.log_y) gp << "set logscale y\nset format y '10^{%L}'\n";
   if (f.x_range) gp << "set xrange [" << number(f.x_range->first, "x_range") << ":" << number(f.x_range->second, "x_range") << "]\n";
   if (f.y_range) gp << "set yrange [" << number(f.y_range->first, "y_range") << ":" << number(f.y_range->second, "y_range") << "]\n";

@@ -37,6 +37,9 @@ struct Marker {
 struct Figure {
   std::string title, xlabel, ylabel;  ///< any text
   bool log_x = false, log_y = false;
+  /// x tick labels with three significant digits ("1.02e-06"): for values far from 1 on a
+  /// narrow range, where gnuplot's default writes "0.0000010" at every tick.
+  bool x_ticks_significant = false;
   std::optional<std::pair<double, double>> x_range, y_range;
   bool key = true;
   std::vector<Series> series;

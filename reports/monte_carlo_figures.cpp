@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <set>
 
 #include "reports/monte_carlo.hpp"
 
@@ -16,6 +17,40 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool has_samples_of(const Run& run, const std::string& metric) {
   return run.samples && run.samples->metrics.count(metric) > 0;
+}
+
+// A curve's legend entry: controller/plant, the id without reference and seed.
+std::string curve_title(const Run& run) {
+  const std::vector<std::string> parts = id_parts(run.id);
+  return parts.size() >= 2 ? parts[0] + "/" + parts[1] : run.id;
+}
+
+// One curve per controller and plant: a suite's seeds draw the same plants (common random
+// numbers) and differ only in the sensor noise, so their curves lie on one another and would
+// triple the legend. The first seed's run stands for them.
+std::vector<const Run*> first_seed_only(const std::vector<const Run*>& runs) {
+  std::vector<const Run*> out;
+  std::set<std::string> seen;
+  for (const Run* run : runs) {
+    if (seen.insert(curve_title(*run)).second) out.push_back(run);
+  }
+  return out;
+}
+
+// A log axis where the values (all positive) span more than kLogSpan: one controller's tail
+// must not squash every other curve against the axis.
+constexpr double kLogSpan = 30;
+bool wants_log(const std::vector<Series>& series, bool x_axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0;
+  for (const Series& s : series) {
+    for (const double v : x_axis ? s.x : s.y) {
+      if (!std::isfinite(v)) continue;
+      if (v <= 0) return false;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  return hi > kLogSpan * lo;
 }
 
 // 1-based ranks, ties sharing their average rank.
@@ -88,12 +123,12 @@ Figure ecdf_figure(const std::vector<const Run*>& runs, const std::string& metri
   f.xlabel = info.header;
   f.ylabel = "share of the ok samples <= x";
   f.y_range = {0.0, 1.0};
-  for (const Run* run : runs) {
+  for (const Run* run : first_seed_only(runs)) {
     std::vector<double> values = ok_sample_values(*run, metric);
     for (double& v : values) v *= info.scale;
     const Ecdf e = ecdf(values);
     if (e.x.empty()) continue;
-    Series s{row_label(*run), colour_of(id_parts(run->id)[0]), Series::Style::line, 1.5, {}, {}};
+    Series s{curve_title(*run), colour_of(id_parts(run->id)[0]), Series::Style::line, 1.5, {}, {}};
     double below = 0;  // a step: up at each value, flat between
     for (std::size_t k = 0; k < e.x.size(); ++k) {
       s.x.insert(s.x.end(), {e.x[k], e.x[k]});
@@ -102,6 +137,7 @@ Figure ecdf_figure(const std::vector<const Run*>& runs, const std::string& metri
     }
     f.series.push_back(std::move(s));
   }
+  f.log_x = wants_log(f.series, true);
   return f;
 }
 
@@ -197,13 +233,15 @@ Figure influence_figure(const std::vector<const Run*>& runs, const std::string& 
   f.title = std::string(info.header) + " against the drawn " + parameter;
   f.xlabel = "drawn " + parameter;
   f.ylabel = info.header;
-  for (const Run* run : runs) {
+  for (const Run* run : first_seed_only(runs)) {
     auto [x, y] = drawn_against(*run, parameter, metric);
     if (x.empty()) continue;
     for (double& v : y) v *= info.scale;
-    f.series.push_back({row_label(*run), colour_of(id_parts(run->id)[0]), Series::Style::markers, 0.6, std::move(x),
+    f.series.push_back({curve_title(*run), colour_of(id_parts(run->id)[0]), Series::Style::markers, 0.6, std::move(x),
                         std::move(y)});
   }
+  f.log_y = wants_log(f.series, false);
+  f.x_ticks_significant = true;  // a drawn parameter may be 1.02e-6 m/V ± 10 %
   return f;
 }
 

@@ -80,6 +80,32 @@ TEST(Ecdf, IsSortedRisesStrictlyToOneAndCountsTies) {
   EXPECT_TRUE(ecdf(std::vector<double>{}).x.empty());
 }
 
+// Seeds of one controller draw the same plants: one curve stands for them, titled by
+// controller and plant. A tail that spans more than kLogSpan puts the axis on a log scale.
+TEST(Ecdf, OneCurvePerControllerAndPlantAndALogAxisForALongTail) {
+  Report r = constructed({{"a", 1.0}, {"b", 1.2}}, true);
+  EXPECT_FALSE(ecdf_figure(pointers(r), "rmse_m", colour).log_x);
+  for (const std::string seed : {"/0", "/1"}) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      r.runs.push_back(r.runs[i]);
+      r.runs.back().id += seed;
+    }
+  }
+  r.runs.erase(r.runs.begin(), r.runs.begin() + 2);  // a/stage/step/0, b/.../0, a/.../1, b/.../1
+  r.runs[1].samples->metrics.at("rmse_m")[0] = 1e-6;  // b's tail: 50 times its bulk
+  const Figure f = ecdf_figure(pointers(r), "rmse_m", colour);
+  ASSERT_EQ(f.series.size(), 2u);
+  EXPECT_EQ(f.series[0].title, "a/stage");
+  EXPECT_EQ(f.series[1].title, "b/stage");
+  EXPECT_TRUE(f.log_x);
+  const auto inf = most_influential(pointers(r), "rmse_m");
+  ASSERT_TRUE(inf.has_value());
+  const Figure g = influence_figure(pointers(r), "rmse_m", inf->parameter, colour);
+  EXPECT_EQ(g.series.size(), 2u);
+  EXPECT_TRUE(g.log_y);
+  EXPECT_TRUE(g.x_ticks_significant);
+}
+
 TEST(Ecdf, TheFigureIsAStaircaseEndingAtOnePerRun) {
   const Report r = constructed({{"a", 1.0}, {"b", 1.2}}, true);
   const Figure f = ecdf_figure(pointers(r), "rmse_m", colour);
