@@ -1,11 +1,14 @@
 #pragma once
 /// @file
-/// The fractional powers of the terminal sliding surface, computed with as few std::pow calls
-/// as the math allows: |e|^λ and max(|e|, Δ)^(λ−1) share one pow (the second is the first
-/// divided by |e|, or the constant Δ^(λ−1) inside the guard band of eq. (14)), and
-/// sig(s)^ρ is a square root for the paper's ρ = ½.
+/// The fractional powers of the terminal sliding surface, computed with as few powers as the
+/// math allows: |e|^λ and max(|e|, Δ)^(λ−1) share one (the second is the first divided by
+/// |e|, or the constant Δ^(λ−1) inside the guard band of eq. (14)), and sig(s)^ρ is a square
+/// root for the paper's ρ = ½. The powers are FixedPower's (controllers/fixed_power.hpp),
+/// within 1 ulp of std::pow.
 
 #include <cmath>
+
+#include "controllers/fixed_power.hpp"
 
 namespace ctrlbench {
 
@@ -18,16 +21,16 @@ struct TerminalPowers {
   double guarded_pow_lambda_m1; ///< max(|e|, Δ)^(λ−1), eq. (14)
 };
 
-inline TerminalPowers terminal_powers(double abs_e, double lambda, double delta,
+inline TerminalPowers terminal_powers(double abs_e, const FixedPower& pow_lambda, double delta,
                                       double delta_pow) noexcept {
-  const double p = std::pow(abs_e, lambda);  // pow(0, λ) = 0 for λ > 0
+  const double p = pow_lambda(abs_e);  // 0^λ = 0 for λ > 0
   return {p, abs_e >= delta ? p / abs_e : delta_pow};
 }
 
 /// sig(s)^ρ with the square root when ρ = ½.
-inline double reaching_power(double s, double rho, bool rho_is_half) noexcept {
+inline double reaching_power(double s, const FixedPower& pow_rho, bool rho_is_half) noexcept {
   const double a = std::abs(s);
-  return std::copysign(rho_is_half ? std::sqrt(a) : std::pow(a, rho), s);
+  return std::copysign(rho_is_half ? std::sqrt(a) : pow_rho(a), s);
 }
 
 }  // namespace ctrlbench

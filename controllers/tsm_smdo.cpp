@@ -8,7 +8,9 @@
 
 namespace ctrlbench {
 
-TsmSmdo::TsmSmdo(const TsmSmdoParams& p) : p_(p) {
+namespace {
+
+const TsmSmdoParams& validated(const TsmSmdoParams& p) {
   const char* who = p.observer ? "tsm_smdo." : "tsm.";
   auto field = [who](const char* name) { return std::string(who) + name; };
   require_in(field("mu"), p.mu, Range::positive());
@@ -22,7 +24,13 @@ TsmSmdo::TsmSmdo(const TsmSmdoParams& p) : p_(p) {
     require_in(field("tau"), p.tau, Range::positive(), "s");
     require_in(field("d_eps"), p.d_eps, Range::positive(), "m/s^2");
   }
+  return p;
 }
+
+}  // namespace
+
+// Validated before the powers are built, so that an error names tsm's own field and range.
+TsmSmdo::TsmSmdo(const TsmSmdoParams& p) : p_(validated(p)), pow_lambda_(p_.lambda), pow_rho_(p_.rho) {}
 
 void TsmSmdo::reset(const NominalModel& m, double Ts) {
   require_in("tsm.Ts", Ts, Range::positive(), "s");

@@ -56,6 +56,7 @@ class TsmSmdo final : public Controller {
 
  private:
   TsmSmdoParams p_;
+  FixedPower pow_lambda_, pow_rho_;  // |e|^λ, |s|^ρ
   // From reset(): the model and derived constants.
   double a1_ = 0, a0_ = 0, b_inv_ = 0, b_ = 0, Ts_ = 0, u_min_ = 0, u_max_ = 0;
   double mu_lambda_ = 0, delta_pow_ = 0, filter_gain_ = 0;
@@ -84,11 +85,11 @@ inline double TsmSmdo::step(const Sample& x) noexcept {
     edot = e0dot + p_.k0 * e0;
     k0_term = p_.k0 * e0dot;
   }
-  const TerminalPowers pw = terminal_powers(std::abs(e), p_.lambda, p_.delta, delta_pow_);
+  const TerminalPowers pw = terminal_powers(std::abs(e), pow_lambda_, p_.delta, delta_pow_);
   const double s = edot + p_.mu * std::copysign(pw.abs_pow_lambda, e);  // eq. (10)
   const double ebar = pw.guarded_pow_lambda_m1 * edot;                  // eq. (14)
   const double a = -a1_ * x.ydot - a0_ * x.y + k0_term + mu_lambda_ * ebar - x.rddot;
-  const double reach = p_.k1 * s + p_.k2 * reaching_power(s, p_.rho, rho_is_half_);
+  const double reach = p_.k1 * s + p_.k2 * reaching_power(s, pow_rho_, rho_is_half_);
   const double u = std::clamp((-a - reach - f_hat_) * b_inv_, u_min_, u_max_);  // eq. (22)
 
   if (p_.observer) {

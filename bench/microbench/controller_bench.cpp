@@ -4,6 +4,7 @@
 
 #include "bench/builtins.hpp"
 #include "bench/recorded_inputs.hpp"
+#include "controllers/fixed_power.hpp"
 #include "controllers/terminal_powers.hpp"
 #include "controllers/tsm_smdo.hpp"
 
@@ -88,16 +89,35 @@ void BM_TsmPowers(benchmark::State& state, const Registries& reg, bool shared) {
   const PowerInputs in = power_inputs(reg);
   const TsmSmdoParams p;
   const double delta_pow = std::pow(p.delta, p.lambda - 1);
+  const FixedPower pow_lambda(p.lambda), pow_rho(p.rho);
   std::size_t i = 0;
   for (auto _ : state) {
     const double e = in.e[i], s = in.s[i];
     if (shared) {
-      const TerminalPowers tp = terminal_powers(std::abs(e), p.lambda, p.delta, delta_pow);
-      benchmark::DoNotOptimize(tp.abs_pow_lambda + tp.guarded_pow_lambda_m1 + reaching_power(s, p.rho, true));
+      const TerminalPowers tp = terminal_powers(std::abs(e), pow_lambda, p.delta, delta_pow);
+      benchmark::DoNotOptimize(tp.abs_pow_lambda + tp.guarded_pow_lambda_m1 + reaching_power(s, pow_rho, true));
     } else {
       benchmark::DoNotOptimize(sig(e, p.lambda) + std::pow(std::max(std::abs(e), p.delta), p.lambda - 1) +
                                sig(s, p.rho));
     }
+    if (++i == in.e.size()) i = 0;
+  }
+}
+
+// |e|^λ alone, by std::pow and by FixedPower, on tsm_smdo's recorded e: in throughput mode,
+// and in latency mode, where each input waits for the last output (+ 0·y, which the compiler
+// may not drop: 0·y is NaN for an infinite y), as in the closed loop.
+template <bool Fixed, bool Latency>
+void BM_Power(benchmark::State& state, const Registries& reg) {
+  const PowerInputs in = power_inputs(reg);
+  const double lambda = TsmSmdoParams{}.lambda;
+  const FixedPower pow_lambda(lambda);
+  std::size_t i = 0;
+  double y = 0.0;
+  for (auto _ : state) {
+    const double x = Latency ? std::abs(in.e[i]) + 0.0 * y : std::abs(in.e[i]);
+    y = Fixed ? pow_lambda(x) : std::pow(x, lambda);
+    benchmark::DoNotOptimize(y);
     if (++i == in.e.size()) i = 0;
   }
 }
@@ -120,6 +140,11 @@ void register_controller_benchmarks(const Registries& reg) {
   benchmark::RegisterBenchmark("BM_TsmPowers/straightforward_three_pow",
                                [&reg](benchmark::State& s) { BM_TsmPowers(s, reg, false); });
   benchmark::RegisterBenchmark("BM_TsmPowers/shared", [&reg](benchmark::State& s) { BM_TsmPowers(s, reg, true); });
+  benchmark::RegisterBenchmark("BM_Power/std_pow", [&reg](benchmark::State& s) { BM_Power<false, false>(s, reg); });
+  benchmark::RegisterBenchmark("BM_Power/std_pow/latency",
+                               [&reg](benchmark::State& s) { BM_Power<false, true>(s, reg); });
+  benchmark::RegisterBenchmark("BM_Power/fixed", [&reg](benchmark::State& s) { BM_Power<true, false>(s, reg); });
+  benchmark::RegisterBenchmark("BM_Power/fixed/latency", [&reg](benchmark::State& s) { BM_Power<true, true>(s, reg); });
   for (const auto& e : reg.controllers.entries()) {
     benchmark::RegisterBenchmark(("BM_ClosedLoop/" + e.name + "/li2014").c_str(),
                                  [&reg, name = e.name](benchmark::State& s) { BM_ClosedLoop(s, reg, name); })
