@@ -11,9 +11,12 @@
 
 namespace ctrlbench::testing {
 
-/// `ctrlbench ARGS` through the shell: exit code and output (stdout and stderr).
-inline CommandResult run_ctrlbench(const std::string& args) {
-  return run_command(std::string(CTRLBENCH_EXE) + " " + args);
+/// `ctrlbench ARGS` through the shell, after `env` (assignments such as "NAME=value", or
+/// nothing): exit code and output (stdout and stderr).
+inline CommandResult run_ctrlbench(const std::string& args, const std::string& env = "") {
+  std::string command = env.empty() ? env : env + " ";
+  command.append(CTRLBENCH_EXE).append(" ").append(args);
+  return run_command(command);
 }
 
 }  // namespace ctrlbench::testing

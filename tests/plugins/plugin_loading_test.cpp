@@ -13,7 +13,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "../common/run_command.hpp"
+#include "../common/ctrlbench_command.hpp"
 #include "../common/scratch_dir.hpp"
 #include "reports/report.hpp"
 
@@ -25,16 +25,14 @@ namespace fs = std::filesystem;
 
 using Result = ctrlbench::testing::CommandResult;
 
-Result run(const std::string& args, const std::string& env = "") {
-  return ctrlbench::testing::run_command(env + " " + std::string(CTRLBENCH_EXE) + " " + args);
-}
+using ctrlbench::testing::run_ctrlbench;
 
 TEST(Plugins, AGoodPluginAddsEntriesListedWithTheirOrigin) {
-  const Result r = run(std::string("list --plugin ") + PLUGIN_good);
+  const Result r = run_ctrlbench(std::string("list --plugin ") + PLUGIN_good);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr("test_proportional"), HasSubstr(PLUGIN_good), HasSubstr("test_ramp"),
                               HasSubstr("pid"), HasSubstr("[built-in]")));
-  const Result params = run(std::string("list --params test_proportional --plugin ") + PLUGIN_good);
+  const Result params = run_ctrlbench(std::string("list --params test_proportional --plugin ") + PLUGIN_good);
   EXPECT_THAT(params.output, AllOf(HasSubstr("kp"), HasSubstr("V/m")));
 }
 
@@ -42,10 +40,10 @@ TEST(Plugins, PluginPathDirectoriesAreLoaded) {
   const ctrlbench::testing::ScratchDir scratch("plugin_path");
   const fs::path& dir = scratch.path();
   fs::copy_file(PLUGIN_good, dir / "good.so");
-  const Result r = run("list controllers", "CTRLBENCH_PLUGIN_PATH=" + dir.string());
+  const Result r = run_ctrlbench("list controllers", "CTRLBENCH_PLUGIN_PATH=" + dir.string());
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr("test_proportional"), HasSubstr((dir / "good.so").string())));
-  const Result missing = run("list controllers", "CTRLBENCH_PLUGIN_PATH=/no/such/dir");
+  const Result missing = run_ctrlbench("list controllers", "CTRLBENCH_PLUGIN_PATH=/no/such/dir");
   EXPECT_EQ(missing.code, 2);
   EXPECT_THAT(missing.output, HasSubstr("CTRLBENCH_PLUGIN_PATH: /no/such/dir is not a directory"));
 }
@@ -62,7 +60,7 @@ TEST(Plugins, EachLoadingErrorNamesTheFileAndTheCause) {
       {PLUGIN_duplicate, "controller 'pid' from " + std::string(PLUGIN_duplicate) + " is already registered (from built-in)"},
   };
   for (const auto& [path, message] : cases) {
-    const Result r = run("list --plugin " + path);
+    const Result r = run_ctrlbench("list --plugin " + path);
     EXPECT_EQ(r.code, 2) << path << ": " << r.output;
     EXPECT_THAT(r.output, AllOf(HasSubstr(path), HasSubstr(message)));
   }
@@ -76,7 +74,7 @@ TEST(Plugins, IsolateSurvivesACrashAndAHang) {
       "plants": ["li2014"], "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 1e-4},
       "timing": {"samples": 500, "warmup": 50}})";
   const fs::path report = dir / "report.json";
-  const Result r = run("run " + suite.string() + " --isolate --case-timeout 2 --plugin " + PLUGIN_misbehaving +
+  const Result r = run_ctrlbench("run " + suite.string() + " --isolate --case-timeout 2 --plugin " + PLUGIN_misbehaving +
                        " -o " + report.string());
   ASSERT_EQ(r.code, 0) << r.output;
   const auto rep = ctrlbench::report::read_report(report);
@@ -110,16 +108,16 @@ TEST(Plugins, ATruncatedLibraryIsRefusedNotMapped) {
   for (const double fraction : {0.5, 0.25, 0.9, 0.999, 0.01}) {
     const auto n = static_cast<std::size_t>(fraction * static_cast<double>(size));
     std::ofstream(cut, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(n));
-    const Result r = run("list --plugin " + cut.string());
+    const Result r = run_ctrlbench("list --plugin " + cut.string());
     EXPECT_EQ(r.code, 2) << n << " of " << size << " bytes: " << r.output;
     EXPECT_THAT(r.output, AllOf(HasSubstr(cut.string()), HasSubstr("not a loadable shared library"))) << n;
   }
-  const Result fifo = run("list --plugin /dev/stdin < /dev/null");
+  const Result fifo = run_ctrlbench("list --plugin /dev/stdin < /dev/null");
   EXPECT_EQ(fifo.code, 2) << fifo.output;
 }
 
 TEST(Plugins, ARegistrationThatThrowsANonStdValueIsALoadingError) {
-  const Result r = run(std::string("list --plugin ") + PLUGIN_throwing_register);
+  const Result r = run_ctrlbench(std::string("list --plugin ") + PLUGIN_throwing_register);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr(PLUGIN_throwing_register),
                               HasSubstr("registration failed: an exception of a type that is not std::exception")));
@@ -132,7 +130,7 @@ class HostilePlugin : public ::testing::Test {
     std::ofstream(dir_ / "suite.json") << R"({"name": "hostile", "controllers": )" << controllers
                                        << R"(, "plants": ["li2014"], "references": ["step_1um"],
         "sim": {"dt_s": 1e-8, "duration_s": 1e-4}, "timing": {"samples": 500, "warmup": 50, "repetitions": 3}})";
-    return run("run " + (dir_ / "suite.json").string() + " " + flags + " --plugin " + PLUGIN_hostile + " --plugin " +
+    return run_ctrlbench("run " + (dir_ / "suite.json").string() + " " + flags + " --plugin " + PLUGIN_hostile + " --plugin " +
                PLUGIN_misbehaving + " -o " + (dir_ / "report.json").string());
   }
   std::map<std::string, ctrlbench::report::Run> runs() const {
