@@ -27,10 +27,10 @@ inline TerminalPowers terminal_powers(double abs_e, const FixedPower& pow_lambda
   return {p, abs_e >= delta ? p / abs_e : delta_pow};
 }
 
-/// sig(s)^ρ with the square root when ρ = ½.
-inline double reaching_power(double s, const FixedPower& pow_rho, bool rho_is_half) noexcept {
+/// sig(s)^ρ: `pow_rho` of |s|, or its square root where there is none (ρ = ½).
+inline double reaching_power(double s, const FixedPower* pow_rho) noexcept {
   const double a = std::abs(s);
-  return std::copysign(rho_is_half ? std::sqrt(a) : pow_rho(a), s);
+  return std::copysign(pow_rho ? (*pow_rho)(a) : std::sqrt(a), s);
 }
 
 }  // namespace ctrlbench

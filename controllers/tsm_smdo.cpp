@@ -30,7 +30,9 @@ const TsmSmdoParams& validated(const TsmSmdoParams& p) {
 }  // namespace
 
 // Validated before the powers are built, so that an error names tsm's own field and range.
-TsmSmdo::TsmSmdo(const TsmSmdoParams& p) : p_(validated(p)), pow_lambda_(p_.lambda), pow_rho_(p_.rho) {}
+TsmSmdo::TsmSmdo(const TsmSmdoParams& p) : p_(validated(p)), pow_lambda_(p_.lambda) {
+  if (p_.rho != 0.5) pow_rho_.emplace(p_.rho);
+}
 
 void TsmSmdo::reset(const NominalModel& m, double Ts) {
   require_in("tsm.Ts", Ts, Range::positive(), "s");
@@ -44,7 +46,6 @@ void TsmSmdo::reset(const NominalModel& m, double Ts) {
   Ts_ = Ts;
   mu_lambda_ = p_.mu * p_.lambda;
   delta_pow_ = std::pow(p_.delta, p_.lambda - 1.0);
-  rho_is_half_ = p_.rho == 0.5;
   // Exact discretisation of τ·v̇_eq = v − v_eq over one period (eq. 20).
   filter_gain_ = p_.observer ? -std::expm1(-Ts / p_.tau) : 0.0;
   i1_ = i2_ = z_ = f_hat_ = 0.0;

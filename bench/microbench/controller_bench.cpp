@@ -89,13 +89,13 @@ void BM_TsmPowers(benchmark::State& state, const Registries& reg, bool shared) {
   const PowerInputs in = power_inputs(reg);
   const TsmSmdoParams p;
   const double delta_pow = std::pow(p.delta, p.lambda - 1);
-  const FixedPower pow_lambda(p.lambda), pow_rho(p.rho);
+  const FixedPower pow_lambda(p.lambda);
   std::size_t i = 0;
   for (auto _ : state) {
     const double e = in.e[i], s = in.s[i];
     if (shared) {
       const TerminalPowers tp = terminal_powers(std::abs(e), pow_lambda, p.delta, delta_pow);
-      benchmark::DoNotOptimize(tp.abs_pow_lambda + tp.guarded_pow_lambda_m1 + reaching_power(s, pow_rho, true));
+      benchmark::DoNotOptimize(tp.abs_pow_lambda + tp.guarded_pow_lambda_m1 + reaching_power(s, nullptr));
     } else {
       benchmark::DoNotOptimize(sig(e, p.lambda) + std::pow(std::max(std::abs(e), p.delta), p.lambda - 1) +
                                sig(s, p.rho));
@@ -122,6 +122,14 @@ void BM_Power(benchmark::State& state, const Registries& reg) {
   }
 }
 
+// Building the tables, once per controller instance (a tuner builds one per evaluated case).
+void BM_FixedPowerConstruction(benchmark::State& state) {
+  for (auto _ : state) {
+    const FixedPower power(TsmSmdoParams{}.lambda);
+    benchmark::DoNotOptimize(&power);
+  }
+}
+
 }  // namespace
 
 namespace ctrlbench {
@@ -143,6 +151,7 @@ void register_controller_benchmarks(const Registries& reg) {
   benchmark::RegisterBenchmark("BM_Power/std_pow", [&reg](benchmark::State& s) { BM_Power<false, false>(s, reg); });
   benchmark::RegisterBenchmark("BM_Power/std_pow/latency",
                                [&reg](benchmark::State& s) { BM_Power<false, true>(s, reg); });
+  benchmark::RegisterBenchmark("BM_FixedPowerConstruction", BM_FixedPowerConstruction)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("BM_Power/fixed", [&reg](benchmark::State& s) { BM_Power<true, false>(s, reg); });
   benchmark::RegisterBenchmark("BM_Power/fixed/latency", [&reg](benchmark::State& s) { BM_Power<true, true>(s, reg); });
   for (const auto& e : reg.controllers.entries()) {

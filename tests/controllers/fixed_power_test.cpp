@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ulps_apart.hpp"
 #include "controllers/fixed_power.hpp"
 #include "core/config_error.hpp"
 
@@ -19,15 +20,12 @@ namespace ctrlbench {
 namespace {
 
 // λ, ρ and λ − 1 across their ranges, with the ends and the paper's values (λ = 0.85, ρ = ½).
+// Near 1, the largest table entry comes within a rounding of overflowing.
 const std::vector<double> kExponents = {0.5000000001, 0.5, 0.6, 2.0 / 3.0, 0.75, 0.85, 0.9, 0.99, 0.9999999,
-                                        0.3, 0.01, 1e-9, 0.0, -1e-9, -0.15, -0.25, -1.0 / 3.0, -0.5};
+                                        1 - 1e-9, std::nextafter(1.0, 0.0), 0.3, 0.01, 1e-9, 0.0, -1e-9, -0.15,
+                                        -0.25, -1.0 / 3.0, -0.5};
 
-// Units in the last place between two positive finite doubles: their distance in the order of
-// doubles, which the bit patterns of positive doubles follow.
-std::uint64_t ulps_apart(double a, double b) {
-  const auto ia = std::bit_cast<std::uint64_t>(a), ib = std::bit_cast<std::uint64_t>(b);
-  return ia > ib ? ia - ib : ib - ia;
-}
+using testing::ulps_apart;
 
 // |y − exact| in units of y's last place, where `exact` comes from powl.
 double ulp_error(double y, long double exact) {
@@ -65,9 +63,10 @@ Worst worst_over_normals(double p) {
     for (double m : mantissas(rng, k % 64 == 0 || k == -1022 || k == 1023)) {
       const double x = std::ldexp(m, k);
       const double y = power(x);
+      EXPECT_TRUE(std::isfinite(y)) << "x " << x << " p " << p;
       w.ulps_from_std_pow = std::max(w.ulps_from_std_pow, ulps_apart(y, std::pow(x, p)));
       const double e = ulp_error(y, std::pow(static_cast<long double>(x), static_cast<long double>(p)));
-      if (e > w.ulp_error) {
+      if (!(e <= w.ulp_error)) {  // a NaN too
         w.ulp_error = e;
         w.x_at_ulp_error = x;
       }
@@ -102,7 +101,9 @@ TEST(FixedPower, LambdaOfThePaperIsCorrectlyRoundedAlmostEverywhere) {
     const long double exact = std::pow(static_cast<long double>(x), static_cast<long double>(0.85));
     if (power(x) != static_cast<double>(exact)) ++not_nearest;
   }
-  EXPECT_LT(not_nearest, kDraws / 200);
+  // 1089 with this seed and glibc's powl. Broken variants give more: one term fewer in the
+  // series 4154, table entries of 18 bits (an inexact product) 2479.
+  EXPECT_LT(not_nearest, 1500);
   std::cout << not_nearest << " of " << kDraws << " not the nearest double\n";
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/ulps_apart.hpp"
 #include "controller_fixtures.hpp"
 #include "controllers/terminal_powers.hpp"
 #include "controllers/tsm_smdo.hpp"
@@ -148,18 +149,18 @@ TEST(TsmSmdo, SharedPowersEqualTheStraightforwardFormula) {
   }
 }
 
-TEST(TsmSmdo, TerminalPowersEqualThreePowCalls) {
+TEST(TsmSmdo, TerminalPowersAreWithinAnUlpOrTwoOfThreePowCalls) {
   const double lambda = 0.85, delta = 1e-9, delta_pow = std::pow(delta, lambda - 1);
   const FixedPower pow_lambda(lambda), pow_rho(0.7);
   for (double e = 1e-13; e < 1e-3; e *= 1.37) {
     const TerminalPowers tp = terminal_powers(e, pow_lambda, delta, delta_pow);
-    EXPECT_NEAR(tp.abs_pow_lambda, std::pow(e, lambda), 1e-15 * std::pow(e, lambda));
-    const double plain = std::pow(std::max(e, delta), lambda - 1);
-    EXPECT_NEAR(tp.guarded_pow_lambda_m1, plain, 1e-12 * plain) << e;
+    EXPECT_LE(testing::ulps_apart(tp.abs_pow_lambda, std::pow(e, lambda)), 1u) << e;
+    // |e|^λ / |e|: one more rounding than a pow of its own.
+    EXPECT_LE(testing::ulps_apart(tp.guarded_pow_lambda_m1, std::pow(std::max(e, delta), lambda - 1)), 2u) << e;
   }
   for (double s : {-0.3, -1e-7, 0.0, 2e-9, 0.04}) {
-    EXPECT_NEAR(reaching_power(s, pow_rho, true), sig(s, 0.5), 1e-15 * std::abs(sig(s, 0.5)));
-    EXPECT_NEAR(reaching_power(s, pow_rho, false), sig(s, 0.7), 1e-15 * std::abs(sig(s, 0.7)));
+    EXPECT_EQ(reaching_power(s, nullptr), std::copysign(std::sqrt(std::abs(s)), s));
+    EXPECT_LE(testing::ulps_apart(reaching_power(s, &pow_rho), sig(s, 0.7)), 1u) << s;
   }
 }
 
