@@ -6,14 +6,16 @@
 ///
 /// For a positive normal x = 2^k·m, m ∈ [1, 2):
 ///
-///   x^p = H_a · L_b · C_j · (1 + t)^p,   H_a = 2^((32a − 1023)·p), L_b = 2^(b·p), C_j = (1/r_j)^p,
+///   x^p = H_a · L_b · C_j · (1 + t)^p,   H_a = 2^((32a − 1023)·p), L_b = 2^(b·p),
+///                                          C_j = (1/r_j)^p,
 ///
-/// with k + 1023 = 32a + b the biased exponent, b ∈ [0, 31], and r_j a 24-bit approximation of 1/m on the j-th of 128
-/// equal intervals of [1, 2) (m's top 7 mantissa bits), so that |t| < 2^−8 + 2^−23.
+/// with k + 1023 = 32a + b the biased exponent, b ∈ [0, 31], and r_j a 24-bit approximation
+/// of 1/m on the j-th of 128 equal intervals of [1, 2) (m's top 7 mantissa bits), so that
+/// |t| < 2^−8 + 2^−23.
 /// - t = m·r_j − 1 = (m_j·r_j − 1) + (m − m_j)·r_j, with m_j the interval's start: the first
 ///   term is exact and a table, the second is below 2^−7 and rounds to 2^−61, and so does
-///   their sum (|t| < 2^−8).
-/// - The tables are filled at construction from powl (64-bit mantissa). Each entry is a
+///   their sum.
+/// - The tables are filled at construction from exp2l (64-bit mantissa). Each entry is a
 ///   17-bit double, so that H·L·C is an exact product, and its relative remainder (< 2^−17),
 ///   so that the entry is exact to 2^−63; the remainders, (1 + h)(1 + l)(1 + c) − 1, go into
 ///   the small terms below, where their rounding no longer matters.
@@ -21,7 +23,7 @@
 ///   below 2^−58 relative for p ∈ [−½, 1) (and vanishes as p → 1); the five roundings of q
 ///   and of the small terms, each on a term below 2^−8, add at most 2^−58.7.
 /// So x^p = S + (S·(1 + R)·t·q + S·R), S = H·L·C and R the remainders' product, is one
-/// rounding (½ ulp) of a sum exact to 2^−57 relative (at most ⅛ ulp): within 0.63 ulp of x^p,
+/// rounding (½ ulp) of a sum exact to 2^−57 relative (1/16 ulp): within 0.57 ulp of x^p,
 /// which with std::pow's own error (glibc measures 0.52 ulp at most) puts the two at most
 /// 1 ulp apart. tests/controllers/fixed_power_test.cpp checks both on every binade of double,
 /// every table interval's edges and 20 exponents up to the one below 1. It needs

@@ -80,7 +80,7 @@ TEST(FixedPower, EveryBinadeOfDoubleIsWithinItsBoundOfStdPowAndOfTheExactPower) 
     const Worst w = worst_over_normals(p);
     EXPECT_LE(w.ulps_from_std_pow, static_cast<std::uint64_t>(FixedPower::kMaxUlpFromStdPow)) << "p " << p;
     // The derivation in controllers/fixed_power.hpp: one rounding of a sum exact to ⅛ ulp.
-    EXPECT_LE(w.ulp_error, 0.63) << "p " << p << " x " << w.x_at_ulp_error;
+    EXPECT_LE(w.ulp_error, 0.57) << "p " << p << " x " << w.x_at_ulp_error;
     // The margins, for a reader of the test log.
     std::cout << std::setprecision(10) << "p " << p << ": at most " << w.ulps_from_std_pow << " ulp from std::pow, " << w.ulp_error
               << " ulp from powl\n";
@@ -89,7 +89,7 @@ TEST(FixedPower, EveryBinadeOfDoubleIsWithinItsBoundOfStdPowAndOfTheExactPower) 
 
 TEST(FixedPower, LambdaOfThePaperIsCorrectlyRoundedAlmostEverywhere) {
   // λ = 0.85 on a million random positive normals spread over all binades: the result is the
-  // double nearest powl's in all but a few cases (each then within 0.63 ulp).
+  // double nearest powl's in all but a few cases (each then within 0.57 ulp).
   const FixedPower power(0.85);
   std::mt19937_64 rng(15);
   std::uniform_int_distribution<std::uint64_t> bits(std::bit_cast<std::uint64_t>(std::numeric_limits<double>::min()),
