@@ -79,11 +79,11 @@ TEST(FixedPower, EveryBinadeOfDoubleIsWithinItsBoundOfStdPowAndOfTheExactPower) 
   for (double p : kExponents) {
     const Worst w = worst_over_normals(p);
     EXPECT_LE(w.ulps_from_std_pow, static_cast<std::uint64_t>(FixedPower::kMaxUlpFromStdPow)) << "p " << p;
-    // The derivation in controllers/fixed_power.hpp: one rounding of a sum exact to ⅛ ulp.
+    // The derivation in controllers/fixed_power.hpp: one rounding of a sum exact to 1/16 ulp.
     EXPECT_LE(w.ulp_error, 0.57) << "p " << p << " x " << w.x_at_ulp_error;
     // The margins, for a reader of the test log.
-    std::cout << std::setprecision(10) << "p " << p << ": at most " << w.ulps_from_std_pow << " ulp from std::pow, " << w.ulp_error
-              << " ulp from powl\n";
+    std::cout << std::setprecision(10) << "p " << p << ": at most " << w.ulps_from_std_pow << " ulp from std::pow, "
+              << w.ulp_error << " ulp from powl\n";
   }
 }
 
@@ -124,7 +124,7 @@ TEST(FixedPower, ZeroSubnormalsNegativesInfinityAndNanGiveStdPowsBits) {
             << "x " << x << " p " << p;
       }
     }
-    // The ends of the normal range go through the tables, not std::pow.
+    // The ends of the normal range: through the tables (the smallest not for p > 0.937).
     for (double x : {std::numeric_limits<double>::min(), std::numeric_limits<double>::max()}) {
       EXPECT_LE(ulps_apart(power(x), std::pow(x, p)), 1u) << "x " << x << " p " << p;
     }
