@@ -31,11 +31,11 @@ TEST(ExportCli, ARowPerRunAndSampleWithTheReportsValues) {
   const ctrlbench::testing::ScratchDir scratch("export_cli");
   const fs::path& dir = scratch.path();
   constexpr int kSamples = 6;
-  std::ofstream(dir / "mc.json") << R"({"name": "mc", "controllers": ["pid", "bl_smc"], "plants": ["linear2"],
+  const std::string suite = scratch.write("mc.json", R"({"name": "mc", "controllers": ["pid", "bl_smc"], "plants": ["linear2"],
     "references": [{"name": "step", "params": {"amplitude_m": 1e-6, "duration_s": 2e-3}}],
     "sim": {"dt_s": 1e-5},
-    "uncertainty": {"samples": 6, "seed": 3, "plant": {"a0": {"uniform_rel": [0.8, 1.2]}}}})";
-  const auto ran = run_ctrlbench("run " + scratch.file("mc.json") + " --no-timing -o " + scratch.file("r.json"));
+    "uncertainty": {"samples": 6, "seed": 3, "plant": {"a0": {"uniform_rel": [0.8, 1.2]}}}})");
+  const auto ran = run_ctrlbench("run " + suite + " --no-timing -o " + scratch.file("r.json"));
   ASSERT_EQ(ran.code, 0) << ran.output;
   const auto exported = run_ctrlbench("export " + scratch.file("r.json") + " -o " + scratch.file("r.csv"));
   ASSERT_EQ(exported.code, 0) << exported.output;

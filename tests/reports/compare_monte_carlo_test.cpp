@@ -4,11 +4,12 @@
 #include <cmath>
 #include <sstream>
 
-#include <boost/random/mersenne_twister.hpp>
 #include <boost/random/normal_distribution.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/draws.hpp"
+#include "ok_run.hpp"
 #include "reports/compare.hpp"
 #include "reports/stats/shift.hpp"
 
@@ -18,11 +19,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::vector<double> normal(std::size_t n, double mean, double sd, std::uint64_t seed) {
-  boost::random::mt19937_64 rng(seed);
-  boost::random::normal_distribution<double> d(mean, sd);
-  std::vector<double> v(n);
-  for (double& x : v) x = d(rng);
-  return v;
+  return ctrlbench::testing::draws(n, boost::random::normal_distribution<double>(mean, sd), seed);
 }
 
 std::vector<double> plus(std::vector<double> a, const std::vector<double>& b) {
@@ -33,13 +30,7 @@ std::vector<double> plus(std::vector<double> a, const std::vector<double>& b) {
 // One Monte Carlo run of `rmse` per sample, drawn with uncertainty seed `seed` (the drawn k
 // follows the seed, as a real draw would), `failed` of its first samples diverged.
 Report mc_report(const std::vector<double>& rmse, std::uint64_t seed, std::size_t failed = 0) {
-  Run r;
-  r.id = "pid/li2014/step_1um";
-  r.controller = "pid";
-  r.plant = "li2014";
-  r.reference = "step_1um";
-  r.params = {{"controller", nlohmann::json::object()}};
-  r.status = "ok";
+  Run r = testing::ok_run("pid");
   SampleSet s;
   s.seed = seed;
   s.status.assign(rmse.size(), "ok");

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "ok_run.hpp"
 #include "reports/compare.hpp"
 
 namespace ctrlbench::report {
@@ -28,13 +29,7 @@ std::vector<double> sketch(double median_ns, std::uint64_t seed, double resoluti
 }
 
 Run run(const std::string& controller, double rmse, std::vector<double> timing_sketch = {}) {
-  Run r;
-  r.id = controller + "/li2014/step_1um";
-  r.controller = controller;
-  r.plant = "li2014";
-  r.reference = "step_1um";
-  r.params = {{"controller", nlohmann::json::object()}};
-  r.status = "ok";
+  Run r = testing::ok_run(controller);
   r.metrics = {{"rmse_m", rmse}, {"settling_time_s", 1.8e-4}, {"within_half_stair_fraction", 0.9}};
   if (!timing_sketch.empty()) {
     r.timing = Timing{};

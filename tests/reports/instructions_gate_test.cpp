@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "ok_run.hpp"
 #include "reports/compare.hpp"
 
 namespace ctrlbench::report {
@@ -14,13 +15,7 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
 Run costed(double step_ir, double loop_ir, std::vector<double> sketch = {}) {
-  Run r;
-  r.id = "tsm_smdo/li2014/step_1um";
-  r.controller = "tsm_smdo";
-  r.plant = "li2014";
-  r.reference = "step_1um";
-  r.params = {{"controller", nlohmann::json::object()}};
-  r.status = "ok";
+  Run r = testing::ok_run("tsm_smdo");
   r.timing = Timing{};
   r.timing->instructions_per_step = step_ir;
   r.timing->loop_instructions_per_step = loop_ir;

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <sstream>
 
-#include <boost/random/mersenne_twister.hpp>
 #include <boost/random/uniform_real_distribution.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/draws.hpp"
 #include "../common/have_tool.hpp"
 #include "../common/scratch_dir.hpp"
 #include "reports/html_report.hpp"
@@ -24,11 +24,7 @@ using ::testing::HasSubstr;
 constexpr std::size_t kN = 120;
 
 std::vector<double> uniform(std::size_t n, double lo, double hi, std::uint64_t seed) {
-  boost::random::mt19937_64 rng(seed);
-  boost::random::uniform_real_distribution<double> d(lo, hi);
-  std::vector<double> v(n);
-  for (double& x : v) x = d(rng);
-  return v;
+  return ctrlbench::testing::draws(n, boost::random::uniform_real_distribution<double>(lo, hi), seed);
 }
 
 // Controllers on one plant and reference, the same draws of k and a0 for each. The rmse of
