@@ -104,9 +104,15 @@ double sample_value(const SampleSet& s, const std::vector<double>* values, std::
   return d == Direction::abs_lower ? std::abs(x) : x;
 }
 
-// The shift of `metric` between two Monte Carlo runs, paired where they drew the same samples;
-// none where a run has no samples of it or a side has fewer than two values (the means judge).
-std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, const std::string& metric, const Rule& rule) {
+// The shift interval's alpha: the rule's, kept where Student's t quantile is defined and the
+// interval means something.
+double shift_alpha(const Rule& rule) { return std::clamp(rule.alpha, 1e-12, 0.5); }
+
+// The shift of `metric` between two Monte Carlo runs, paired where they drew the same samples
+// (`paired`, same_draws); none where a run has no samples of it or a side has fewer than two
+// values (the means judge).
+std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, bool paired, const std::string& metric,
+                                         const Rule& rule) {
   if (!b.samples || !n.samples) return std::nullopt;
   const SampleSet &sb = *b.samples, &sn = *n.samples;
   const std::vector<double>*vb = nullptr, *vn = nullptr;
@@ -116,10 +122,10 @@ std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, const std::
     vb = &ib->second;
     vn = &in->second;
   }
-  const double alpha = std::clamp(rule.alpha, 1e-12, 0.5);
+  const double alpha = shift_alpha(rule);
   std::vector<double> xb, xn;
   stats::Shift shift;
-  if (same_draws(sb, sn)) {
+  if (paired) {
     for (std::size_t i = 0; i < sb.status.size(); ++i) {
       const double x = sample_value(sb, vb, i, rule.direction), y = sample_value(sn, vn, i, rule.direction);
       if (std::isnan(x) || std::isnan(y)) continue;
@@ -286,7 +292,8 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
     seen[key_of(b)] = true;
     ++c.matched;
     diff_params(b, n, c.param_changes);
-    if (b.samples && n.samples) ++(same_draws(*b.samples, *n.samples) ? c.paired_runs : c.unpaired_runs);
+    const bool paired = b.samples && n.samples && same_draws(*b.samples, *n.samples);
+    if (b.samples && n.samples) ++(paired ? c.paired_runs : c.unpaired_runs);
     if (scope != Scope::timing && scope != Scope::instructions) {
       if (b.status != n.status) {
         Change ch{b.id, "status (" + b.status + " -> " + n.status + ")", 0, 0, 0, 0, 1, ""};
@@ -310,7 +317,7 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
           continue;
         }
         if (bi == b.metrics.end() || ni == n.metrics.end()) continue;  // new, or a status change already judged
-        if (const auto shift = sample_shift(b, n, name, *rule)) {
+        if (const auto shift = sample_shift(b, n, paired, name, *rule)) {
           // A Monte Carlo mean: a shift counts when its interval excludes 0 (not noise) and it
           // exceeds the tolerance (not the last bits).
           const double tol = std::max(rule->abs_tol, rule->rel_tol * std::abs(shift->base_mean));
@@ -324,7 +331,7 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
           ch.rule = shift->paired ? "paired" : "unpaired";
           ch.ci_lo = shift->ci.lo;
           ch.ci_hi = shift->ci.hi;
-          ch.ci_level = 1 - std::clamp(rule->alpha, 1e-12, 0.5);
+          ch.ci_level = 1 - shift_alpha(*rule);
           // |x| already for abs_lower: up is worse for every direction but higher.
           const bool worse_shift = rule->direction == Direction::higher
                                        ? shift->diff < 0

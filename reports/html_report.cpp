@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -149,11 +148,10 @@ template <class ColourOf>
 void write_monte_carlo(const Report& r, const std::vector<const Run*>& runs, ColourOf& colour_of, const fs::path& fig,
                        const std::string& stem, std::ostream& body) {
   if (std::none_of(runs.begin(), runs.end(), [](const Run* run) { return run->samples.has_value(); })) return;
-  const std::function<std::string(const std::string&)> colour = [&](const std::string& c) { return colour_of(c); };
   body << "<h3>Monte Carlo: the distribution over the samples</h3>\n<div class=\"panels\">\n";
   for (const std::string_view key : metric_columns(runs)) {
     if (key == "failure_rate") continue;  // one share a run, no distribution
-    const Figure f = ecdf_figure(runs, std::string(key), colour);
+    const Figure f = ecdf_figure(runs, std::string(key), colour_of);
     if (f.series.empty()) continue;
     const std::string file = stem + "_ecdf_" + std::string(key) + ".svg";
     draw_svg(f, fig / file);
@@ -185,7 +183,7 @@ void write_monte_carlo(const Report& r, const std::vector<const Run*>& runs, Col
   }
   if (const std::optional<Influence> inf = most_influential(runs, headline)) {
     const std::string file = stem + "_influence.svg";
-    draw_svg(influence_figure(runs, headline, inf->parameter, colour), fig / file);
+    draw_svg(influence_figure(runs, headline, inf->parameter, colour_of), fig / file);
     char rho[32];
     body << "<p>" << html_escape(header) << " against the drawn parameter with the largest mean |Spearman rank "
          << "correlation| with it over the runs:";

@@ -50,10 +50,7 @@ void summarize_run(Run& run, stats::Bootstrap& bootstrap) {
   s.aggregates.clear();
   run.metrics.clear();
   for (const auto& [name, values] : s.metrics) {
-    std::vector<double> ok;
-    for (std::size_t i = 0; i < count; ++i) {
-      if (s.status[i] == "ok" && std::isfinite(values[i])) ok.push_back(values[i]);
-    }
+    const std::vector<double> ok = ok_values(s, values);
     const stats::Summary sum = stats::summarize(ok, direction_of(name) != Direction::higher, bootstrap);
     s.aggregates[name] = sum;
     run.metrics[name] = sum.mean;
@@ -86,6 +83,14 @@ void pair_runs(const Run& a, const Run& b, std::vector<PairVerdict>& out, stats:
 std::string status_of_samples(const std::vector<std::string>& status) {
   if (status.empty()) return "error";
   return std::find(status.begin(), status.end(), "ok") != status.end() ? "ok" : status.front();
+}
+
+std::vector<double> ok_values(const SampleSet& s, const std::vector<double>& values) {
+  std::vector<double> ok;
+  for (std::size_t i = 0; i < s.status.size(); ++i) {
+    if (s.status[i] == "ok" && std::isfinite(values[i])) ok.push_back(values[i]);
+  }
+  return ok;
 }
 
 std::string pair_group(const std::string& id) {

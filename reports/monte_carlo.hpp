@@ -46,6 +46,10 @@ struct PairVerdict {
 /// were not), else the first sample's.
 std::string status_of_samples(const std::vector<std::string>& status);
 
+/// `values` (one a sample of `s`) of the samples that ended ok with a finite value: what a
+/// run's aggregates are over.
+std::vector<double> ok_values(const SampleSet& s, const std::vector<double>& values);
+
 /// The id without its controller ("/plant/reference[/seed]"): the runs that share it ran the
 /// same plants and noise, and are paired.
 std::string pair_group(const std::string& id);

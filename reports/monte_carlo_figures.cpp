@@ -105,14 +105,8 @@ Ecdf ecdf(std::span<const double> values) {
 }
 
 std::vector<double> ok_sample_values(const Run& run, const std::string& metric) {
-  std::vector<double> out;
-  if (!has_samples_of(run, metric)) return out;
-  const SampleSet& s = *run.samples;
-  const std::vector<double>& m = s.metrics.at(metric);
-  for (std::size_t i = 0; i < s.status.size(); ++i) {
-    if (s.status[i] == "ok" && std::isfinite(m[i])) out.push_back(m[i]);
-  }
-  return out;
+  if (!has_samples_of(run, metric)) return {};
+  return ok_values(*run.samples, run.samples->metrics.at(metric));
 }
 
 Figure ecdf_figure(const std::vector<const Run*>& runs, const std::string& metric,
