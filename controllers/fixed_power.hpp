@@ -51,8 +51,6 @@ class FixedPower {
   /// `field` otherwise).
   explicit FixedPower(double p, const char* field = "fixed_power.p");
 
-  double exponent() const noexcept { return p_; }
-
   double operator()(double x) const noexcept {
     const auto bits = std::bit_cast<std::uint64_t>(x);
     const auto biased = static_cast<std::uint32_t>(bits >> kMantissaBits);  // sign and exponent
