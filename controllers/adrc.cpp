@@ -26,8 +26,7 @@ void Adrc::reset(const NominalModel& m, double Ts) {
   l1_ = 1.0 - beta * beta * beta;
   l2_ = 1.5 * one_m * one_m * (1.0 + beta) / Ts;
   l3_ = one_m * one_m * one_m / (Ts * Ts);
-  u_min_ = m.u_min;
-  u_max_ = m.u_max;
+  limits_ = VoltageLimits(m.u_min, m.u_max);
   z1_ = z2_ = z3_ = u_prev_ = 0.0;
   first_ = true;
 }
@@ -49,7 +48,7 @@ double Adrc::step(const Sample& x) noexcept {
   }
   const double ff = p_.feedforward ? 1.0 : 0.0;
   const double u0 = kp_ * (x.r - z1_) + kd_ * (ff * x.rdot - z2_) + ff * x.rddot;
-  const double u = std::clamp((u0 - z3_) * b0_inv_, u_min_, u_max_);
+  const double u = limits_.apply((u0 - z3_) * b0_inv_);
   u_prev_ = u;
   return u;
 }

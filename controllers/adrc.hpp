@@ -20,6 +20,7 @@
 /// `feedforward = false` drops ṙ and r̈ from the law (the PD acts on −z2 and the error only).
 
 #include "controllers/controller.hpp"
+#include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
 
@@ -51,7 +52,8 @@ class Adrc final : public Controller {
 
  private:
   AdrcParams p_;
-  double T_ = 0, b0_ = 0, b0_inv_ = 0, kp_ = 0, kd_ = 0, u_min_ = 0, u_max_ = 0;
+  double T_ = 0, b0_ = 0, b0_inv_ = 0, kp_ = 0, kd_ = 0;
+  VoltageLimits limits_;
   double l1_ = 0, l2_ = 0, l3_ = 0;
   double z1_ = 0, z2_ = 0, z3_ = 0, u_prev_ = 0;
   bool first_ = true;

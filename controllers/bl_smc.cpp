@@ -20,8 +20,7 @@ void BlSmc::reset(const NominalModel& m, double Ts) {
   a0_ = m.a0;
   b_inv_ = 1.0 / m.b;
   inv_phi_ = 1.0 / p_.phi;
-  u_min_ = m.u_min;
-  u_max_ = m.u_max;
+  limits_ = VoltageLimits(m.u_min, m.u_max);
   s_ = 0.0;
 }
 
@@ -32,7 +31,7 @@ double BlSmc::step(const Sample& x) noexcept {
   const double sat = std::clamp(s * inv_phi_, -1.0, 1.0);
   s_ = s;
   const double u = (a1_ * x.ydot + a0_ * x.y + x.rddot - p_.c * e0dot - p_.k * sat) * b_inv_;
-  return std::clamp(u, u_min_, u_max_);
+  return limits_.apply(u);
 }
 
 }  // namespace ctrlbench

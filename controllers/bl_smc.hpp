@@ -6,6 +6,7 @@
 /// like K·sign(s) and chatters.
 
 #include "controllers/controller.hpp"
+#include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
 
@@ -29,7 +30,8 @@ class BlSmc final : public Controller {
 
  private:
   BlSmcParams p_;
-  double a1_ = 0, a0_ = 0, b_inv_ = 0, inv_phi_ = 0, u_min_ = 0, u_max_ = 0;
+  double a1_ = 0, a0_ = 0, b_inv_ = 0, inv_phi_ = 0;
+  VoltageLimits limits_;
   double s_ = 0;
 };
 

@@ -25,8 +25,7 @@ void Pid::reset(const NominalModel& m, double Ts) {
   a1_ = m.a1;
   a0_ = m.a0;
   b_inv_ = p_.feedforward ? 1.0 / m.b : 0.0;
-  u_min_ = m.u_min;
-  u_max_ = m.u_max;
+  limits_ = VoltageLimits(m.u_min, m.u_max);
   i_ = d_ = e_prev_ = 0.0;
   first_ = true;
 }

@@ -15,6 +15,7 @@
 #include <algorithm>
 
 #include "controllers/controller.hpp"
+#include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
 
@@ -47,7 +48,8 @@ class Pid final : public Controller {
  private:
   PidParams p_;
   double ki_ts_ = 0, d_decay_ = 0, d_gain_ = 0;
-  double a1_ = 0, a0_ = 0, b_inv_ = 0, u_min_ = 0, u_max_ = 0;
+  double a1_ = 0, a0_ = 0, b_inv_ = 0;
+  VoltageLimits limits_;
   // d_ and e_prev_ are kept apart: stored side by side, the compiler merges them into one
   // 16-byte store, and the next step's 8-byte load of its upper half cannot be forwarded
   // from it (a store-forwarding stall on the loop-carried path: 5.8 ns a step instead of 3).
@@ -68,9 +70,9 @@ inline double Pid::step(const Sample& x) noexcept {
   const double i_next = i_ + ki_ts_ * e;
   const double u_free = p_.kp * e + i_next + d_ + ff;
   // Conditional integration: integrate unless that drives a saturated output further.
-  const bool winding = p_.anti_windup && ((u_free > u_max_ && e > 0) || (u_free < u_min_ && e < 0));
+  const bool winding = p_.anti_windup && ((u_free > limits_.hi() && e > 0) || (u_free < limits_.lo() && e < 0));
   if (!winding) i_ = i_next;
-  return std::clamp(p_.kp * e + i_ + d_ + ff, u_min_, u_max_);
+  return limits_.apply(p_.kp * e + i_ + d_ + ff);
 }
 
 }  // namespace ctrlbench

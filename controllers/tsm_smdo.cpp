@@ -41,8 +41,7 @@ void TsmSmdo::reset(const NominalModel& m, double Ts) {
   a0_ = m.a0;
   b_ = m.b;
   b_inv_ = 1.0 / m.b;
-  u_min_ = m.u_min;
-  u_max_ = m.u_max;
+  limits_ = VoltageLimits(m.u_min, m.u_max);
   Ts_ = Ts;
   mu_lambda_ = p_.mu * p_.lambda;
   delta_pow_ = std::pow(p_.delta, p_.lambda - 1.0);

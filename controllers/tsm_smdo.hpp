@@ -23,6 +23,7 @@
 
 #include "controllers/controller.hpp"
 #include "controllers/terminal_powers.hpp"
+#include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
 
@@ -60,7 +61,8 @@ class TsmSmdo final : public Controller {
   FixedPower pow_lambda_;                // |e|^λ
   std::optional<FixedPower> pow_rho_;    // |s|^ρ, none for ρ = ½ (a square root)
   // From reset(): the model and derived constants.
-  double a1_ = 0, a0_ = 0, b_inv_ = 0, b_ = 0, Ts_ = 0, u_min_ = 0, u_max_ = 0;
+  double a1_ = 0, a0_ = 0, b_inv_ = 0, b_ = 0, Ts_ = 0;
+  VoltageLimits limits_;
   double mu_lambda_ = 0, delta_pow_ = 0, filter_gain_ = 0;
   // State.
   double i1_ = 0, i2_ = 0;  // ∫e0, and ∬e0 for the as-printed variant
@@ -91,7 +93,7 @@ inline double TsmSmdo::step(const Sample& x) noexcept {
   const double ebar = pw.guarded_pow_lambda_m1 * edot;                  // eq. (14)
   const double a = -a1_ * x.ydot - a0_ * x.y + k0_term + mu_lambda_ * ebar - x.rddot;
   const double reach = p_.k1 * s + p_.k2 * reaching_power(s, pow_rho_ ? &*pow_rho_ : nullptr);
-  const double u = std::clamp((-a - reach - f_hat_) * b_inv_, u_min_, u_max_);  // eq. (22)
+  const double u = limits_.apply((-a - reach - f_hat_) * b_inv_);  // eq. (22)
 
   if (p_.observer) {
     // eq. (15)–(21): σ = s + z, v = (D+ε)·sign(σ), ż = −A − b·u − v, v_eq low-passed.

@@ -5,7 +5,7 @@
 
 namespace ctrlbench {
 
-Actuator::Actuator(const ActuatorConfig& c) : c_(c) {
+Actuator::Actuator(const ActuatorConfig& c) : c_(c), limits_(c.u_min, c.u_max) {
   if (!(c.u_min < c.u_max)) {
     throw ConfigError("plant.u_min_v = " + format_value(c.u_min) + " must be below u_max_v = " +
                       format_value(c.u_max));
@@ -25,7 +25,7 @@ void Actuator::reset(double Ts) noexcept {
 double Actuator::apply(double u) noexcept {
   double v = u;
   if (std::isfinite(max_step_)) v = std::clamp(v, last_ - max_step_, last_ + max_step_);
-  v = std::clamp(v, c_.u_min, c_.u_max);
+  v = limits_.apply(v);
   saturated_ = v != u && !std::isnan(u);
   last_ = v;
   return v;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/params.hpp"
+#include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
 
@@ -27,6 +28,7 @@ class Actuator {
 
  private:
   ActuatorConfig c_;
+  VoltageLimits limits_;
   double max_step_ = std::numeric_limits<double>::infinity();
   double last_ = 0.0;
   bool saturated_ = false;
