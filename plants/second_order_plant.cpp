@@ -189,7 +189,13 @@ void SecondOrderPlant::advance_exact(double u) noexcept {
     w = cfg_.b * u - cfg_.h_gain * h_;
   }
   if (!disturbed_) {
-    x_ = phi_ * x_ + gamma_ * w + amp;
+    // With an ideal amplifier amp is zero: adding it would change no bit but a zero's sign, and
+    // would cost an add on the loop's critical path (u → h → x → y → u).
+    if (amp_exact_) {
+      x_ = phi_ * x_ + gamma_ * w + amp;
+    } else {
+      x_ = phi_ * x_ + gamma_ * w;
+    }
     ++k_;
     return;
   }
