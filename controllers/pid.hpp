@@ -12,8 +12,6 @@
 /// Discrete transfer function without limits: C(z) = Kp + Ki·Ts/(1 − z⁻¹)
 /// + Kd·(1 − z⁻¹)/((Tf + Ts) − Tf·z⁻¹).
 
-#include <algorithm>
-
 #include "controllers/controller.hpp"
 #include "core/voltage_limits.hpp"
 
@@ -70,7 +68,8 @@ inline double Pid::step(const Sample& x) noexcept {
   const double i_next = i_ + ki_ts_ * e;
   const double u_free = p_.kp * e + i_next + d_ + ff;
   // Conditional integration: integrate unless that drives a saturated output further.
-  const bool winding = p_.anti_windup && ((u_free > limits_.hi() && e > 0) || (u_free < limits_.lo() && e < 0));
+  const bool winding =
+      p_.anti_windup && ((u_free > limits_.hi() && e > 0) || (u_free < limits_.lo() && e < 0));
   if (!winding) i_ = i_next;
   return limits_.apply(p_.kp * e + i_ + d_ + ff);
 }

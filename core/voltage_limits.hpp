@@ -1,19 +1,21 @@
 #pragma once
 /// @file
-/// A controller's clamp of its output to the nominal model's voltage limits.
+/// A clamp to voltage limits: a controller's output to the nominal model's, the actuator's
+/// command to its own.
 
 #include <algorithm>
 #include <limits>
 
 namespace ctrlbench {
 
-/// [lo, hi], as the nominal model gives them (±inf: no limit).
+/// [lo, hi] (±inf: no limit on that side).
 ///
 /// Without limits, the paper's case and every built-in plant's default, std::clamp is the
-/// identity: clamp(v, −inf, +inf) returns v for every v, ±inf and NaN included (no comparison
-/// with ±inf is true for a v it would cut). It still costs a max and a min on the closed loop's
-/// critical path (u → plant → y → u), so apply() skips them on a branch decided once, at
-/// construction: the same bits, two dependent operations fewer a period.
+/// identity: clamp(v, lo, hi) returns v unless v < lo or hi < v, and for lo = −inf, hi = +inf
+/// neither holds, whatever v is (±inf included; a NaN compares false). It still costs a max and
+/// a min on the closed loop's critical path (u → plant → y → u), so apply() skips them on a
+/// branch decided once, at construction: the same bits, two dependent operations fewer a
+/// period.
 class VoltageLimits {
  public:
   VoltageLimits() = default;
