@@ -31,26 +31,4 @@ void Adrc::reset(const NominalModel& m, double Ts) {
   first_ = true;
 }
 
-double Adrc::step(const Sample& x) noexcept {
-  if (first_) {  // start the observer on the first reading, at rest: no estimate transient from y(0)
-    z1_ = x.y;
-    first_ = false;
-  } else {
-    // Predict over the last period under the held u, then correct by the new reading.
-    const double g = b0_ * u_prev_;
-    const double p1 = z1_ + T_ * z2_ + 0.5 * T_ * T_ * (z3_ + g);
-    const double p2 = z2_ + T_ * (z3_ + g);
-    const double p3 = z3_;
-    const double innovation = x.y - p1;
-    z1_ = p1 + l1_ * innovation;
-    z2_ = p2 + l2_ * innovation;
-    z3_ = p3 + l3_ * innovation;
-  }
-  const double ff = p_.feedforward ? 1.0 : 0.0;
-  const double u0 = kp_ * (x.r - z1_) + kd_ * (ff * x.rdot - z2_) + ff * x.rddot;
-  const double u = limits_.apply((u0 - z3_) * b0_inv_);
-  u_prev_ = u;
-  return u;
-}
-
 }  // namespace ctrlbench

@@ -24,14 +24,4 @@ void BlSmc::reset(const NominalModel& m, double Ts) {
   s_ = 0.0;
 }
 
-double BlSmc::step(const Sample& x) noexcept {
-  const double e0 = x.y - x.r;
-  const double e0dot = x.ydot - x.rdot;
-  const double s = e0dot + p_.c * e0;
-  const double sat = std::clamp(s * inv_phi_, -1.0, 1.0);
-  s_ = s;
-  const double u = (a1_ * x.ydot + a0_ * x.y + x.rddot - p_.c * e0dot - p_.k * sat) * b_inv_;
-  return limits_.apply(u);
-}
-
 }  // namespace ctrlbench

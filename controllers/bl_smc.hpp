@@ -5,6 +5,8 @@
 /// Inside the layer |s| < φ the loop is linear with bandwidth K/φ; as φ → 0 it switches
 /// like K·sign(s) and chatters.
 
+#include <algorithm>
+
 #include "controllers/controller.hpp"
 #include "core/voltage_limits.hpp"
 
@@ -34,5 +36,16 @@ class BlSmc final : public Controller {
   VoltageLimits limits_;
   double s_ = 0;
 };
+
+// Inline: the closed loop instantiated for BlSmc (bench/loop/closed_loop.hpp) inlines it.
+inline double BlSmc::step(const Sample& x) noexcept {
+  const double e0 = x.y - x.r;
+  const double e0dot = x.ydot - x.rdot;
+  const double s = e0dot + p_.c * e0;
+  const double sat = std::clamp(s * inv_phi_, -1.0, 1.0);
+  s_ = s;
+  const double u = (a1_ * x.ydot + a0_ * x.y + x.rddot - p_.c * e0dot - p_.k * sat) * b_inv_;
+  return limits_.apply(u);
+}
 
 }  // namespace ctrlbench
