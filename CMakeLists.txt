@@ -69,36 +69,54 @@ configure_file(core/build_info.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core
 
 include(GNUInstallDirs)
 
-# The framework, everything but the command line, as one shared library (libctrlbench.so):
-# the ctrlbench executable and plugins link the same copy, so a plugin's entries live in the
-# registries the executable reads.
-add_library(ctrlbench_framework SHARED)
-target_include_directories(ctrlbench_framework PUBLIC
+# One library a folder, one folder a layer (cmake/layers.txt): each is an object library whose
+# target_link_libraries names the folders below it that it uses. Every layer but tune/ and cli/
+# goes into one shared library, libctrlbench.so (ctrlbench_lib): the ctrlbench executable and
+# plugins link the same copy, so a plugin's entries live in the registries the executable reads.
+add_library(ctrlbench_base INTERFACE)
+target_include_directories(ctrlbench_base INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ctrlbench_base INTERFACE Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers)
+
+# An object library of the layer `folder` (its CMakeLists.txt then names what it uses).
+function(ctrlbench_layer_library folder)
+  add_library(ctrlbench_${folder} OBJECT ${ARGN})
+  target_link_libraries(ctrlbench_${folder} PUBLIC ctrlbench_base PRIVATE ctrlbench_options)
+  # Calls within the library need not go through the PLT: nothing interposes its symbols.
+  target_compile_options(ctrlbench_${folder} PRIVATE -fno-semantic-interposition)
+  set_target_properties(ctrlbench_${folder} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# The executables stay where scripts and users find them: build/bench/.
+set(CTRLBENCH_EXE_DIR ${CMAKE_CURRENT_BINARY_DIR}/bench)
+
+set(CTRLBENCH_SHARED_LAYERS core framework controllers plants references plugins metrics sim results bench
+    reports compare)
+foreach(_layer IN LISTS CTRLBENCH_SHARED_LAYERS ITEMS tune cli)
+  add_subdirectory(${_layer})
+endforeach()
+if(CTRLBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(microbench)
+endif()
+
+add_library(ctrlbench_lib SHARED)
+target_include_directories(ctrlbench_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench>)
-target_link_libraries(ctrlbench_framework
+target_link_libraries(ctrlbench_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Boost::headers
   PRIVATE ctrlbench_options)
-# Calls within the library need not go through the PLT: nothing interposes its symbols.
-target_compile_options(ctrlbench_framework PRIVATE -fno-semantic-interposition)
-set_target_properties(ctrlbench_framework PROPERTIES OUTPUT_NAME ctrlbench EXPORT_NAME framework
+foreach(_layer IN LISTS CTRLBENCH_SHARED_LAYERS)
+  target_link_libraries(ctrlbench_lib PRIVATE ctrlbench_${_layer})
+endforeach()
+set_target_properties(ctrlbench_lib PROPERTIES OUTPUT_NAME ctrlbench EXPORT_NAME lib
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
-# What a plugin links: ctrlbench::sdk.
+# What a plugin links: ctrlbench::sdk (it installs the headers of core/ and framework/ only).
 add_library(ctrlbench_sdk INTERFACE)
-target_link_libraries(ctrlbench_sdk INTERFACE ctrlbench_framework)
+target_link_libraries(ctrlbench_sdk INTERFACE ctrlbench_lib)
 set_target_properties(ctrlbench_sdk PROPERTIES EXPORT_NAME sdk)
 add_library(ctrlbench::sdk ALIAS ctrlbench_sdk)
-
-add_subdirectory(core)
-add_subdirectory(plants)
-add_subdirectory(references)
-add_subdirectory(controllers)
-add_subdirectory(plugins)
-add_subdirectory(reports)
-add_subdirectory(bench)
-add_subdirectory(tune)
 
 include(cmake/install.cmake)
 

@@ -11,22 +11,13 @@ foreach(_f IN LISTS _suite_files)
 endforeach()
 configure_file(builtin_suites_data.hpp.in ${PROJECT_BINARY_DIR}/generated/bench/builtin_suites_data.hpp @ONLY)
 
-target_sources(ctrlbench_framework PRIVATE builtin_suites.cpp builtins.cpp hysteresis_loop.cpp metric_names.cpp metrics.cpp recorded_inputs.cpp timing.cpp
-  child_process.cpp cost/cost.cpp html_job.cpp preflight.cpp progress.cpp run_estimate.cpp runner.cpp shard.cpp simulate.cpp suite.cpp trace.cpp
-  montecarlo/uncertainty.cpp)
+# Suites, case assembly, the runner, Monte Carlo draws, shards and their merge, instruction counts.
+ctrlbench_layer_library(bench builtin_suites.cpp builtins.cpp child_process.cpp cost/cost.cpp
+  montecarlo/uncertainty.cpp preflight.cpp progress.cpp run_estimate.cpp runner.cpp shard/merge.cpp
+  shard/shard.cpp suite.cpp)
+target_link_libraries(ctrlbench_bench PUBLIC ctrlbench_controllers ctrlbench_core
+                      ctrlbench_framework ctrlbench_plants ctrlbench_references ctrlbench_results
+                      ctrlbench_sim)
 # SHA-256 of a suite, for the identity of its shards.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_link_libraries(ctrlbench_framework PRIVATE OpenSSL::Crypto)
-
-# The command line: one file a subcommand (bench/cli/subcommands.cpp lists them); the engine
-# above knows nothing of it.
-add_executable(ctrlbench cli/main.cpp cli/subcommands.cpp cli/inputs.cpp cli/demo.cpp cli/run.cpp cli/merge.cpp
-  cli/reproduce.cpp cli/compare.cpp cli/cost.cpp cli/report.cpp cli/list.cpp cli/tune.cpp cli/export.cpp)
-target_link_libraries(ctrlbench PRIVATE ctrlbench_framework ctrlbench_tune CLI11::CLI11 ctrlbench_options)
-
-if(CTRLBENCH_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-  add_executable(ctrlbench_microbench microbench/main.cpp microbench/plant_bench.cpp microbench/controller_bench.cpp)
-  target_link_libraries(ctrlbench_microbench PRIVATE ctrlbench_framework benchmark::benchmark
-                        ctrlbench_options)
-endif()
+target_link_libraries(ctrlbench_bench PRIVATE OpenSSL::Crypto)

@@ -3,7 +3,7 @@
 /// Every built-in registry, filled.
 
 #include "controllers/builtin_controllers.hpp"
-#include "core/registries.hpp"
+#include "framework/registries.hpp"
 #include "plants/builtin_plants.hpp"
 #include "references/builtin_references.hpp"
 

@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <string>
 
-#include "bench/shard.hpp"
+#include "bench/shard/shard.hpp"
 #include "core/config_error.hpp"
 
 namespace ctrlbench {
 namespace {
 
-// Figures of the model, from the data structures (bench/trace.hpp, bench/simulate.hpp) and
+// Figures of the model, from the data structures (sim/trace.hpp, sim/simulate.hpp) and
 // the peak RSS of `ctrlbench run` (getrusage) rounded up.
 constexpr double kBaseBytes = 16e6;             // the process, its libraries, the suite (8.5 MB measured)
 constexpr double kReportBytesPerRun = 64e3;     // a run in the report, its JSON tree and text (47 kB measured)

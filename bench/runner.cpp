@@ -14,12 +14,12 @@
 
 #include "bench/child_process.hpp"
 #include "bench/montecarlo/uncertainty.hpp"
-#include "bench/simulate.hpp"
+#include "sim/simulate.hpp"
 #include "core/atomic_file.hpp"
 #include "core/exception_text.hpp"
 #include "core/json_file.hpp"
 #include "core/worker_pool.hpp"
-#include "reports/context.hpp"
+#include "results/context.hpp"
 
 namespace ctrlbench {
 namespace {

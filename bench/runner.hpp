@@ -9,7 +9,7 @@
 
 #include "bench/progress.hpp"
 #include "bench/suite.hpp"
-#include "reports/report.hpp"
+#include "results/report.hpp"
 
 namespace ctrlbench {
 
@@ -37,7 +37,7 @@ std::size_t batch_size(unsigned threads);
 report::Report run_suite(const Suite& suite, const Registries& registries, const RunOptions& options,
                          Progress& progress);
 /// The runs of the given cases only (a shard's share of `expand_cases` and of their Monte Carlo
-/// samples, bench/shard.hpp); `options.filter` is recorded but not applied again. Monte Carlo
+/// samples, bench/shard/shard.hpp); `options.filter` is recorded but not applied again. Monte Carlo
 /// aggregates and pairs are left to the caller: they need every sample of every controller
 /// (run_suite computes them; a merge of shards, from all the shards' samples).
 report::Report run_cases(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,

@@ -6,7 +6,7 @@
 #include <set>
 #include <sstream>
 
-#include "bench/simulate.hpp"
+#include "sim/simulate.hpp"
 #include "core/json_file.hpp"
 #include "core/text_checks.hpp"
 

@@ -13,7 +13,7 @@
 
 #include "bench/builtins.hpp"
 #include "bench/montecarlo/uncertainty.hpp"
-#include "bench/timing.hpp"
+#include "sim/timing.hpp"
 
 namespace ctrlbench {
 
@@ -59,7 +59,7 @@ struct Case {
   std::string id;
   std::size_t controller, plant, reference;
   std::uint64_t seed;
-  /// Monte Carlo: the samples this case runs, increasing (a shard's share of them, bench/shard.hpp);
+  /// Monte Carlo: the samples this case runs, increasing (a shard's share of them, bench/shard/shard.hpp);
   /// empty: all of the suite's.
   std::vector<std::size_t> samples;
 };

@@ -5,7 +5,7 @@ include(CMakePackageConfigHelpers)
 
 set(CTRLBENCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ctrlbench)
 
-install(TARGETS ctrlbench_framework ctrlbench_sdk EXPORT ctrlbench-targets
+install(TARGETS ctrlbench_lib ctrlbench_sdk EXPORT ctrlbench-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench)
 install(TARGETS ctrlbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -16,8 +16,8 @@ if(TARGET ctrlbench_microbench)
   set_target_properties(ctrlbench_microbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 endif()
 
-# The SDK's headers: the folders a plugin's code may include from.
-foreach(dir core controllers plants references plugins)
+# The SDK's headers: the two layers a plugin's code may include from (cmake/layers.txt).
+foreach(dir core framework)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ctrlbench/${dir}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -1,1 +1,4 @@
-target_sources(ctrlbench_framework PRIVATE adrc.cpp bl_smc.cpp builtin_controllers.cpp fixed_power.cpp pid.cpp tsm_smdo.cpp)
+# The built-in controllers; register_builtin_controllers adds them to a registry.
+ctrlbench_layer_library(controllers adrc.cpp bl_smc.cpp builtin_controllers.cpp fixed_power.cpp
+  pid.cpp tsm_smdo.cpp)
+target_link_libraries(ctrlbench_controllers PUBLIC ctrlbench_core ctrlbench_framework)

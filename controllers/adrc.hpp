@@ -19,7 +19,7 @@
 /// model's limits, so the estimate of f does not wind up when the output saturates.
 /// `feedforward = false` drops ṙ and r̈ from the law (the PD acts on −z2 and the error only).
 
-#include "controllers/controller.hpp"
+#include "framework/controller.hpp"
 #include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
@@ -59,7 +59,7 @@ class Adrc final : public Controller {
   bool first_ = true;
 };
 
-// Inline: the closed loop instantiated for Adrc (bench/loop/closed_loop.hpp) inlines it.
+// Inline: the closed loop instantiated for Adrc (sim/closed_loop.hpp) inlines it.
 inline double Adrc::step(const Sample& x) noexcept {
   if (first_) {  // start the observer on the first reading, at rest: no estimate transient from y(0)
     z1_ = x.y;

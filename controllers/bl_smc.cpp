@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

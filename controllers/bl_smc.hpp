@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-#include "controllers/controller.hpp"
+#include "framework/controller.hpp"
 #include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
@@ -37,7 +37,7 @@ class BlSmc final : public Controller {
   double s_ = 0;
 };
 
-// Inline: the closed loop instantiated for BlSmc (bench/loop/closed_loop.hpp) inlines it.
+// Inline: the closed loop instantiated for BlSmc (sim/closed_loop.hpp) inlines it.
 inline double BlSmc::step(const Sample& x) noexcept {
   const double e0 = x.y - x.r;
   const double e0dot = x.ydot - x.rdot;

@@ -4,7 +4,7 @@
 /// bl_smc (boundary-layer SMC) and pid. Added by this explicit function, not by static
 /// initialisers; plugins add theirs to the same registry.
 
-#include "core/registries.hpp"
+#include "framework/registries.hpp"
 
 namespace ctrlbench {
 

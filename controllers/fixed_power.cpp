@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

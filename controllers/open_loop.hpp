@@ -6,8 +6,8 @@
 
 #include <memory>
 
-#include "controllers/controller.hpp"
-#include "references/reference.hpp"
+#include "framework/controller.hpp"
+#include "framework/reference.hpp"
 
 namespace ctrlbench {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

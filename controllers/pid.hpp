@@ -12,7 +12,7 @@
 /// Discrete transfer function without limits: C(z) = Kp + Ki·Ts/(1 − z⁻¹)
 /// + Kd·(1 − z⁻¹)/((Tf + Ts) − Tf·z⁻¹).
 
-#include "controllers/controller.hpp"
+#include "framework/controller.hpp"
 #include "core/voltage_limits.hpp"
 
 namespace ctrlbench {
@@ -55,7 +55,7 @@ class Pid final : public Controller {
   bool first_ = true;
 };
 
-// Inline: the closed loop instantiated for Pid (bench/loop/closed_loop.hpp) inlines it.
+// Inline: the closed loop instantiated for Pid (sim/closed_loop.hpp) inlines it.
 inline double Pid::step(const Sample& x) noexcept {
   const double e = x.r - x.y;
   if (first_) {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "controllers/terminal_powers.hpp"
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

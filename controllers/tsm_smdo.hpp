@@ -21,7 +21,7 @@
 #include <cmath>
 #include <optional>
 
-#include "controllers/controller.hpp"
+#include "framework/controller.hpp"
 #include "controllers/terminal_powers.hpp"
 #include "core/voltage_limits.hpp"
 
@@ -71,7 +71,7 @@ class TsmSmdo final : public Controller {
   double s_ = 0, sigma_ = 0, e_ = 0;
 };
 
-// Inline: the closed loop instantiated for TsmSmdo (bench/loop/closed_loop.hpp) inlines it.
+// Inline: the closed loop instantiated for TsmSmdo (sim/closed_loop.hpp) inlines it.
 inline double TsmSmdo::step(const Sample& x) noexcept {
   const double e0 = x.y - x.r;        // eq. (8)
   const double e0dot = x.ydot - x.rdot;

@@ -1,2 +1,4 @@
-target_sources(ctrlbench_framework PRIVATE exception_text.cpp params.cpp scratch.cpp text_checks.cpp)
-target_sources(ctrlbench_framework PRIVATE atomic_file.cpp interrupts.cpp json_file.cpp run_guard.cpp step_histogram.cpp)
+# Units, errors, JSON reading, safe files, small numerics and statistics: nothing of ctrlbench
+# above the level of a value.
+ctrlbench_layer_library(core atomic_file.cpp exception_text.cpp interrupts.cpp json_file.cpp
+  run_guard.cpp scratch.cpp stats/shift.cpp stats/statistics.cpp step_histogram.cpp text_checks.cpp)

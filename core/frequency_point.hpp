@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// One point of a closed-loop frequency response y/r, measured by a stepped sine
-/// (bench/metrics.hpp) and kept in the report for the page's Bode plot.
+/// (metrics/metrics.hpp) and kept in the report for the page's Bode plot.
 
 namespace ctrlbench {
 

@@ -7,7 +7,7 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

@@ -6,7 +6,7 @@
 
 #include <numbers>
 
-#include "core/registries.hpp"
+#include "framework/registries.hpp"
 
 namespace ctrlbench {
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "core/params.hpp"
+#include "framework/params.hpp"
 #include "plants/period_integrator.hpp"
 #include "plants/zoh_discretization.hpp"
 

@@ -27,7 +27,7 @@
 
 #include "plants/bouc_wen.hpp"
 #include "plants/disturbance.hpp"
-#include "plants/plant.hpp"
+#include "framework/plant.hpp"
 
 namespace ctrlbench {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "plugins/plugin.hpp"
+#include "framework/plugin.hpp"
 
 namespace ctrlbench {
 

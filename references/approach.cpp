@@ -1,6 +1,6 @@
 #include "references/approach.hpp"
 
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

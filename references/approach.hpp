@@ -8,7 +8,7 @@
 
 #include <memory>
 
-#include "references/reference.hpp"
+#include "framework/reference.hpp"
 #include "references/waveforms.hpp"
 
 namespace ctrlbench {

@@ -2,7 +2,7 @@
 /// @file
 /// The built-in waveforms. Each validates at construction (ConfigError names the field).
 
-#include "references/reference.hpp"
+#include "framework/reference.hpp"
 
 namespace ctrlbench {
 

@@ -1,3 +1,6 @@
-target_sources(ctrlbench_framework PRIVATE compare.cpp context.cpp html_report.cpp merge.cpp metric_table.cpp monte_carlo.cpp monte_carlo_figures.cpp stats/statistics.cpp stats/shift.cpp export_csv.cpp report.cpp reproduction.cpp
-  run_table.cpp summary.cpp timing_cdf.cpp tuning_figure.cpp)
-target_sources(ctrlbench_framework PRIVATE figure.cpp)
+# The views of a report: terminal tables, CSV export, the reproduction table, the HTML page.
+ctrlbench_layer_library(reports export_csv.cpp page/figure.cpp page/html_job.cpp
+  page/html_report.cpp page/monte_carlo_figures.cpp page/timing_cdf.cpp page/tuning_figure.cpp
+  reproduction.cpp run_table.cpp summary.cpp)
+target_link_libraries(ctrlbench_reports PUBLIC ctrlbench_bench ctrlbench_core ctrlbench_results
+                      ctrlbench_sim)

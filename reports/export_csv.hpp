@@ -8,7 +8,7 @@
 
 #include <ostream>
 
-#include "reports/report.hpp"
+#include "results/report.hpp"
 
 namespace ctrlbench::report {
 

@@ -6,7 +6,7 @@
 
 #include <ostream>
 
-#include "reports/report.hpp"
+#include "results/report.hpp"
 
 namespace ctrlbench::report {
 

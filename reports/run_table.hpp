@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "reports/report.hpp"
+#include "results/report.hpp"
 
 namespace ctrlbench::report {
 

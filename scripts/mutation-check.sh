@@ -38,23 +38,23 @@ done
 names=() files=() tests_of=() substs=()
 mutation() { names+=("$1"); files+=("$2"); tests_of+=("$3"); substs+=("$4"); }
 
-mutation compare-ignores-a-metric reports/compare.cpp '^(Gate|Compare)\.' \
+mutation compare-ignores-a-metric compare/compare.cpp '^(Gate|Compare)\.' \
   's/\Qfor (const auto& [name, unused] : metrics) {\E/$&\n        if (name == "overshoot_pct") continue;/'
 mutation write-in-place-core core/atomic_file.cpp '^(AtomicFile|Report)\.' \
   's/\Qconst int fd = ::mkstemp(name.data());\E/name = path.string();\n  const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);/'
-mutation report-write-in-place reports/report.cpp '^(Report|AtomicFile)\.' \
+mutation report-write-in-place results/report.cpp '^(Report|AtomicFile)\.' \
   's/\Q  write_file_atomically(path, to_json(r).dump(2) + "\E\\n\Q");\E/  check_result_file(path, "writing");\n  std::ofstream os(path);\n  os << to_json(r).dump(2) << "\\n";\n  if (!os) throw std::runtime_error("cannot write " + path.string());/'
-mutation budget-on-p50 bench/timing.cpp '^(Timing|Runner)\.' \
+mutation budget-on-p50 sim/timing.cpp '^(Timing|Runner)\.' \
   's/\Qr.meets_budget = r.p999_ns <= r.budget_ns;\E/r.meets_budget = r.p50_ns <= r.budget_ns;/'
-mutation timing-keeps-worst-replay bench/timing.cpp '^(Timing|Runner)\.' \
+mutation timing-keeps-worst-replay sim/timing.cpp '^(Timing|Runner)\.' \
   's/\Qif (best.empty() || p999 < quantile(best, 0.999)) best = ns;\E/if (best.empty() || p999 > quantile(best, 0.999)) best = ns;/'
 mutation even-trace-decimation bench/runner.cpp '^(Runner|Simulate)\.' \
   's/\Qstd::max(1LL, steps \/ kTraceRows) | 1)\E/std::max(1LL, steps \/ kTraceRows))/'
-mutation even-plot-stride reports/html_report.cpp '^(PlotStride|Figure|Report)\.' \
+mutation even-plot-stride reports/page/html_report.cpp '^(PlotStride|Figure|Report)\.' \
   's/\Qstd::max(1LL, rows \/ 2000) | 1)\E/std::max(1LL, rows \/ 2000))/'
-mutation max-error-signed bench/metrics.cpp '^(Metrics|Simulate)\.' \
+mutation max-error-signed metrics/metrics.cpp '^(Metrics|Simulate)\.' \
   's/\Qif (a > max_abs_) {\E\n(\s*)\Qmax_abs_ = a;\E/if (e > max_abs_) {\n$1max_abs_ = e;/'
-mutation metrics-of-measured-y bench/simulate.cpp '^(Simulate|Runner|Metrics)\.' \
+mutation metrics-of-measured-y sim/simulate.cpp '^(Simulate|Runner|Metrics)\.' \
   's/\Qmetrics->add(t, ref.r, y_true,\E/metrics->add(t, ref.r, m.y,/'
 mutation terminal-term-sign controllers/tsm_smdo.cpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
   's/\Qconst double s = edot + p_.mu *\E/const double s = edot - p_.mu */'

@@ -1,5 +1,7 @@
-# ctrlbench tune's engine: a library of its own, so NLopt stays out of the SDK that plugins link.
-add_library(ctrlbench_tune STATIC evaluator.cpp optimizer.cpp search_space.cpp training_set.cpp tune_suite.cpp
-            tuned_suite.cpp tuning_block.cpp)
-target_link_libraries(ctrlbench_tune PUBLIC ctrlbench_framework PRIVATE ${CTRLBENCH_NLOPT} ctrlbench_options)
-set_target_properties(ctrlbench_tune PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# ctrlbench tune's engine (NLopt).
+ctrlbench_layer_library(tune evaluator.cpp optimizer.cpp search_space.cpp training_set.cpp
+  tune_suite.cpp tuned_suite.cpp tuning_block.cpp)
+target_link_libraries(ctrlbench_tune PUBLIC ctrlbench_bench ctrlbench_core ctrlbench_framework
+                      ctrlbench_metrics ctrlbench_sim)
+# NLopt is linked into the executable that links tune's objects, never into the SDK.
+target_link_libraries(ctrlbench_tune PUBLIC ${CTRLBENCH_NLOPT})

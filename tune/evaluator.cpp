@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bench/simulate.hpp"
+#include "sim/simulate.hpp"
 #include "core/exception_text.hpp"
 #include "core/worker_pool.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bench/simulate.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench::tune {
 namespace {

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "bench/metric_names.hpp"
+#include "metrics/metric_names.hpp"
 
 namespace ctrlbench::tune {
 namespace {

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/suite.hpp"
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench::tune {
 

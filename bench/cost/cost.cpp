@@ -17,12 +17,12 @@
 #define CTRLBENCH_HAVE_CALLGRIND 0
 #endif
 
-#include "bench/simulate.hpp"
+#include "sim/simulate.hpp"
 #include "core/config_error.hpp"
 #include "core/exception_text.hpp"
-#include "core/params.hpp"
+#include "framework/params.hpp"
 #include "core/scratch.hpp"
-#include "reports/context.hpp"
+#include "results/context.hpp"
 
 extern char** environ;
 

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "bench/suite.hpp"
-#include "reports/report.hpp"
+#include "results/report.hpp"
 
 namespace ctrlbench {
 

@@ -16,8 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/params.hpp"
-#include "reports/monte_carlo.hpp"
+#include "framework/params.hpp"
+#include "results/monte_carlo.hpp"
 
 namespace ctrlbench {
 

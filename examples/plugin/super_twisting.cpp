@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plugins/plugin.hpp"
+#include "framework/plugin.hpp"
 
 namespace {
 

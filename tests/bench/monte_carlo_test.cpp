@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "bench/runner.hpp"
-#include "plants/sensor.hpp"
-#include "test_controllers.hpp"
+#include "framework/sensor.hpp"
+#include "../common/test_controllers.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "bench/builtin_suites.hpp"
 #include "bench/builtins.hpp"
-#include "bench/simulate.hpp"
+#include "sim/simulate.hpp"
 #include "bench/suite.hpp"
 
 namespace ctrlbench {

@@ -10,7 +10,7 @@
 
 #include "../common/scratch_dir.hpp"
 #include "bench/runner.hpp"
-#include "test_controllers.hpp"
+#include "../common/test_controllers.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -6,10 +6,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "bench/shard.hpp"
+#include "bench/shard/shard.hpp"
 #include "core/config_error.hpp"
-#include "reports/merge.hpp"
-#include "test_controllers.hpp"
+#include "bench/shard/merge.hpp"
+#include "../common/test_controllers.hpp"
 
 namespace ctrlbench {
 namespace {

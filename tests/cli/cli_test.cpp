@@ -8,7 +8,7 @@
 
 #include "../common/ctrlbench_command.hpp"
 #include "../common/scratch_dir.hpp"
-#include "reports/report.hpp"
+#include "results/report.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 #include "../common/have_tool.hpp"
 #include "../common/ctrlbench_command.hpp"
 #include "../common/scratch_dir.hpp"
-#include "reports/report.hpp"
+#include "results/report.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/builtins.hpp"
-#include "bench/metrics.hpp"
-#include "bench/simulate.hpp"
+#include "metrics/metrics.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench::testing {
 

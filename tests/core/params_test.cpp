@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/params.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bench/timing.hpp"
+#include "sim/timing.hpp"
 #include "core/step_histogram.hpp"
 
 namespace ctrlbench {

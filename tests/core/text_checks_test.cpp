@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/config_error.hpp"
-#include "core/registry.hpp"
+#include "framework/registry.hpp"
 #include "core/text_checks.hpp"
 
 namespace ctrlbench {

@@ -2,6 +2,6 @@
 # others. Run them with scripts/fuzz.sh; seeds are in corpus/<target>/, tokens in json.dict.
 foreach(_target suite report policy)
   add_executable(${_target}_fuzzer ${_target}_fuzzer.cpp)
-  target_link_libraries(${_target}_fuzzer PRIVATE ctrlbench_framework ctrlbench_options)
+  target_link_libraries(${_target}_fuzzer PRIVATE ctrlbench_lib ctrlbench_options)
   target_link_options(${_target}_fuzzer PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -1,5 +1,5 @@
 // libFuzzer target: a compare policy file (`ctrlbench compare --policy FILE`,
-// reports/compare.hpp), then a comparison judged by it. A refusal is a std::invalid_argument
+// compare/compare.hpp), then a comparison judged by it. A refusal is a std::invalid_argument
 // or a ConfigError naming the file (exit 2); a policy that was read must judge without
 // throwing; any crash or undefined behaviour is a finding.
 #include <cstddef>
@@ -10,8 +10,8 @@
 
 #include "core/config_error.hpp"
 #include "core/json_file.hpp"
-#include "reports/compare.hpp"
-#include "reports/metric_table.hpp"
+#include "compare/compare.hpp"
+#include "metrics/metric_table.hpp"
 
 namespace {
 

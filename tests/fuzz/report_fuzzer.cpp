@@ -1,5 +1,5 @@
 // libFuzzer target: a report file, read as `ctrlbench compare`, `report` and `reproduce` read
-// one (reports/report.hpp), then what they do with it that needs no gnuplot: the comparison
+// one (results/report.hpp), then what they do with it that needs no gnuplot: the comparison
 // with itself, the summary tables, and writing it back. A refusal is a std::runtime_error
 // naming the file (exit 2); a report that was read must compare, print and round-trip
 // without throwing; any crash or undefined behaviour is a finding.
@@ -11,8 +11,8 @@
 #include <string>
 
 #include "core/json_file.hpp"
-#include "reports/compare.hpp"
-#include "reports/report.hpp"
+#include "compare/compare.hpp"
+#include "results/report.hpp"
 #include "reports/summary.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

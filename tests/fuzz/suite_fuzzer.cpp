@@ -7,7 +7,7 @@
 #include <exception>
 #include <string>
 
-#include "bench/simulate.hpp"
+#include "sim/simulate.hpp"
 #include "bench/suite.hpp"
 #include "core/config_error.hpp"
 #include "core/json_file.hpp"

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "plants/actuator.hpp"
+#include "framework/actuator.hpp"
 
 namespace ctrlbench {
 namespace {

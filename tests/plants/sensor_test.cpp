@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "plants/sensor.hpp"
+#include "framework/sensor.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -1,5 +1,5 @@
 // A plugin that registers a name the built-ins already have.
-#include "plugins/plugin.hpp"
+#include "framework/plugin.hpp"
 
 namespace {
 class Zero final : public ctrlbench::Controller {

@@ -1,5 +1,5 @@
 // A well-formed test plugin: a proportional controller and a ramp reference.
-#include "plugins/plugin.hpp"
+#include "framework/plugin.hpp"
 
 namespace {
 using namespace ctrlbench;

@@ -3,7 +3,7 @@
 // exit(). Each must end as its case's error or crash, never as a silent run without a report.
 #include <cstdlib>
 
-#include "plugins/plugin.hpp"
+#include "framework/plugin.hpp"
 
 namespace {
 using namespace ctrlbench;

@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 cmake --install "$build_dir" --prefix "$work/prefix" > "$work/install.log"
 test -f "$work/prefix/lib/cmake/ctrlbench/ctrlbench-config.cmake"
 test -f "$work/prefix/lib/cmake/ctrlbench/ctrlbench-config-version.cmake"
-test -f "$work/prefix/include/ctrlbench/plugins/plugin.hpp"
+test -f "$work/prefix/include/ctrlbench/framework/plugin.hpp"
 
 cmake -S "$source_dir/examples/plugin" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log"
 cmake --build "$work/build" > "$work/build.log"

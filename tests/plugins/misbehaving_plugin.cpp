@@ -1,7 +1,7 @@
 // Controllers that crash or never return, for --isolate: the suite must survive them.
 #include <csignal>
 
-#include "plugins/plugin.hpp"
+#include "framework/plugin.hpp"
 
 namespace {
 using namespace ctrlbench;

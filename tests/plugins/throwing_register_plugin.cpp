@@ -1,5 +1,5 @@
 // A plugin whose registration throws what is not a std::exception.
-#include "plugins/plugin.hpp"
+#include "framework/plugin.hpp"
 
 CTRLBENCH_PLUGIN(registrar) {
   (void)registrar;

@@ -1,7 +1,5 @@
-ctrlbench_test(reports_tests report_test.cpp reproduction_test.cpp compare_test.cpp gate_test.cpp figure_test.cpp
-               plot_stride_test.cpp run_table_test.cpp timing_cdf_test.cpp bode_test.cpp
-               instructions_gate_test.cpp tuning_figure_test.cpp
-               monte_carlo_stats_test.cpp export_csv_test.cpp compare_monte_carlo_test.cpp
+ctrlbench_test(reports_tests reproduction_test.cpp figure_test.cpp plot_stride_test.cpp run_table_test.cpp
+               timing_cdf_test.cpp bode_test.cpp tuning_figure_test.cpp export_csv_test.cpp
                monte_carlo_figures_test.cpp)
 target_compile_definitions(reports_tests PRIVATE CTRLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

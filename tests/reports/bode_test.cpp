@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "../common/scratch_dir.hpp"
-#include "reports/html_report.hpp"
+#include "reports/page/html_report.hpp"
 
 namespace ctrlbench::report {
 namespace {

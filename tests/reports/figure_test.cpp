@@ -14,7 +14,7 @@
 
 #include "../common/have_tool.hpp"
 #include "../common/scratch_dir.hpp"
-#include "reports/figure.hpp"
+#include "reports/page/figure.hpp"
 
 namespace ctrlbench::report {
 namespace {

@@ -12,8 +12,8 @@
 #include "../common/draws.hpp"
 #include "../common/have_tool.hpp"
 #include "../common/scratch_dir.hpp"
-#include "reports/html_report.hpp"
-#include "reports/monte_carlo_figures.hpp"
+#include "reports/page/html_report.hpp"
+#include "reports/page/monte_carlo_figures.hpp"
 
 namespace ctrlbench::report {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "reports/html_report.hpp"
+#include "reports/page/html_report.hpp"
 
 namespace ctrlbench::report {
 namespace {

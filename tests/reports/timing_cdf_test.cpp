@@ -2,7 +2,7 @@
 // the steps beyond it counted.
 #include <gtest/gtest.h>
 
-#include "reports/timing_cdf.hpp"
+#include "reports/page/timing_cdf.hpp"
 
 namespace ctrlbench::report {
 namespace {

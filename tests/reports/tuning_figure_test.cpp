@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "reports/tuning_figure.hpp"
+#include "reports/page/tuning_figure.hpp"
 
 namespace ctrlbench::report {
 namespace {

@@ -1,0 +1,230 @@
+#include "bench/shard/merge.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "core/config_error.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const std::string& why) { throw ConfigError(source + ": " + why); }
+
+// The shard block of `in`, checked for shape; the index and count as numbers.
+struct Block {
+  std::size_t index = 0, count = 0, total_items = 0, samples_per_case = 1;
+  std::vector<std::size_t> items;
+  std::string suite_sha256;
+  nlohmann::json build;
+};
+
+Block read_block(const ShardInput& in) {
+  const nlohmann::json& j = in.report.shard;
+  if (!j.is_object()) fail(in.source, "not a shard report (no \"shard\" block: written by ctrlbench run --shard I/N?)");
+  Block b;
+  try {
+    b.index = j.at("index").get<std::size_t>();
+    b.count = j.at("count").get<std::size_t>();
+    b.total_items = j.at("total_items").get<std::size_t>();
+    b.samples_per_case = j.at("samples_per_case").get<std::size_t>();
+    b.items = j.at("items").get<std::vector<std::size_t>>();
+    b.suite_sha256 = j.at("suite_sha256").get<std::string>();
+    b.build = j.at("build");
+  } catch (const nlohmann::json::exception& e) {
+    fail(in.source, std::string("malformed \"shard\" block: ") + e.what());
+  }
+  if (b.count == 0 || b.index >= b.count) {
+    fail(in.source, "shard " + std::to_string(b.index) + "/" + std::to_string(b.count) + " is not a shard index");
+  }
+  if (b.samples_per_case == 0 || b.total_items % b.samples_per_case != 0) {
+    fail(in.source, std::to_string(b.total_items) + " items are not whole cases of " +
+                        std::to_string(b.samples_per_case) + " samples");
+  }
+  // Items increase: one run per case, its samples in order.
+  std::size_t cases = 0;
+  for (std::size_t n = 0; n < b.items.size(); ++n) {
+    if (n > 0 && b.items[n] <= b.items[n - 1]) fail(in.source, "the shard's items are not increasing");
+    cases += n == 0 || b.items[n] / b.samples_per_case != b.items[n - 1] / b.samples_per_case;
+  }
+  if (cases != in.report.runs.size()) {
+    fail(in.source, "items of " + std::to_string(cases) + " cases in the shard block but " +
+                        std::to_string(in.report.runs.size()) + " runs");
+  }
+  return b;
+}
+
+std::string name(const Block& b) { return std::to_string(b.index) + "/" + std::to_string(b.count); }
+
+// A shard's run of a case and the samples it holds of it (their indices, increasing).
+struct Part {
+  const std::string* source = nullptr;
+  const Run* run = nullptr;
+  std::vector<std::size_t> samples;
+};
+
+// The index of the first sample of `p` that ended in error, or `none`.
+std::size_t first_error(const Part& p, std::size_t none) {
+  const auto& status = p.run->samples->status;
+  for (std::size_t n = 0; n < status.size(); ++n) {
+    if (status[n] == "error") return p.samples[n];
+  }
+  return none;
+}
+
+// A case whose samples ran in one or several shards, put back together as one process has it: the
+// samples in order, steps and wall time added up; trace, frequency response and timing are sample
+// 0's (its shard's run). The status follows the samples as in the runner, unless sample 0's
+// shard changed it afterwards (its timing or trace failed): then that shard's status and error.
+Run join_parts(const std::vector<Part>& parts, std::size_t samples) {
+  const Part* zero = &parts.front();
+  for (const Part& p : parts) {
+    if (p.run->id != zero->run->id) fail(*p.source, "run " + p.run->id + " where another shard has " + zero->run->id);
+    if (p.samples.front() == 0) zero = &p;
+  }
+  // A case that failed before its samples (a refused configuration, a lost process) has none.
+  if (!zero->run->samples) return *zero->run;
+  for (const Part& p : parts) {
+    if (!p.run->samples) return *p.run;
+    if (p.run->samples->status.size() != p.samples.size()) {
+      fail(*p.source, "run " + p.run->id + " has " + std::to_string(p.run->samples->status.size()) +
+                          " samples but the shard block gives it " + std::to_string(p.samples.size()));
+    }
+  }
+  Run out = *zero->run;
+  SampleSet& joined = *out.samples;
+  joined.status.assign(samples, "");
+  joined.drawn.clear();
+  joined.metrics.clear();
+  out.steps = 0;
+  out.wall_s = 0;
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (const Part& p : parts) {
+    const SampleSet& part = *p.run->samples;
+    for (std::size_t n = 0; n < p.samples.size(); ++n) joined.status[p.samples[n]] = part.status[n];
+    for (const auto& [from, to] : {std::pair{&part.drawn, &joined.drawn}, std::pair{&part.metrics, &joined.metrics}}) {
+      for (const auto& [key, values] : *from) {
+        std::vector<double>& all = (*to)[key];
+        all.resize(samples, kNaN);
+        for (std::size_t n = 0; n < p.samples.size(); ++n) all[p.samples[n]] = values[n];
+      }
+    }
+    out.steps += p.run->steps;
+    out.wall_s += p.run->wall_s;
+  }
+  if (zero->run->status == status_of_samples(zero->run->samples->status)) {
+    out.status = status_of_samples(joined.status);
+    // The runner keeps the message of the first sample in error.
+    out.error.clear();
+    std::size_t first = samples;
+    for (const Part& p : parts) {
+      if (const std::size_t e = first_error(p, samples); e < first) {
+        first = e;
+        out.error = p.run->error;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+Report merge_shards(const std::vector<ShardInput>& shards) {
+  if (shards.empty()) throw ConfigError("merge: no shard reports given");
+  std::vector<Block> blocks;
+  for (const auto& in : shards) blocks.push_back(read_block(in));
+
+  const Block& first = blocks.front();
+  const std::string& first_source = shards.front().source;
+  std::map<std::size_t, std::size_t> by_index;  // shard index → position in `shards`
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const Block& b = blocks[k];
+    const std::string& source = shards[k].source;
+    if (b.suite_sha256 != first.suite_sha256) {
+      fail(source, "foreign shard: suite sha256 " + b.suite_sha256 + ", but " + first_source + " has " +
+                       first.suite_sha256 + " (another suite, --full or --filter)");
+    }
+    if (b.build != first.build) {
+      fail(source, "foreign shard: built as " + b.build.dump() + ", but " + first_source + " by " + first.build.dump());
+    }
+    if (b.count != first.count || b.total_items != first.total_items || b.samples_per_case != first.samples_per_case) {
+      fail(source, "foreign shard: shard " + name(b) + " of " + std::to_string(b.total_items) + " items, but " +
+                       first_source + " is " + name(first) + " of " + std::to_string(first.total_items));
+    }
+    if (const auto [at, fresh] = by_index.emplace(b.index, k); !fresh) {
+      fail(source, "duplicate shard " + name(b) + " (also " + shards[at->second].source + ")");
+    }
+  }
+  std::string missing;
+  for (std::size_t i = 0; i < first.count; ++i) {
+    if (!by_index.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(first.count);
+  }
+  if (!missing.empty()) throw ConfigError("merge: missing shard" + std::string(missing.find(',') == std::string::npos ? " " : "s ") + missing);
+
+  // Every item exactly once; each case's parts, in the order of their samples.
+  const std::size_t per_case = first.samples_per_case;
+  const std::size_t cases = first.total_items / per_case;
+  std::vector<bool> covered(first.total_items, false);
+  std::vector<std::vector<Part>> parts(cases);
+  std::set<std::string> hosts;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    std::size_t run = 0;
+    for (std::size_t n = 0; n < blocks[k].items.size(); ++n) {
+      const std::size_t item = blocks[k].items[n];
+      if (item >= covered.size() || covered[item]) {
+        fail(shards[k].source, "item " + std::to_string(item) + " is not an item of this suite's partition, or is in two shards");
+      }
+      covered[item] = true;
+      std::vector<Part>& of_case = parts[item / per_case];
+      if (n > 0 && item / per_case == blocks[k].items[n - 1] / per_case) {
+        of_case.back().samples.push_back(item % per_case);
+      } else {
+        of_case.push_back({&shards[k].source, &shards[k].report.runs[run++], {item % per_case}});
+      }
+    }
+    hosts.insert(shards[k].report.context.value("host", std::string("unknown")));
+  }
+  for (std::size_t i = 0; i < covered.size(); ++i) {
+    if (!covered[i]) throw ConfigError("merge: item " + std::to_string(i) + " is in no shard");
+  }
+
+  Report out;
+  out.context = shards[by_index.at(0)].report.context;
+  out.context["hosts"] = hosts;
+  out.context["merged_shards"] = first.count;
+  // The calibration kernel normalises timing by the speed of the machine: one host, one value.
+  if (hosts.size() > 1) out.context.erase("calibration_kernel_ns");
+  out.suite = shards[by_index.at(0)].report.suite;
+  if (out.suite.contains("as_run")) {
+    out.suite["as_run"]["cases"] = cases;
+    out.suite["as_run"]["shards"] = first.count;
+    out.suite["as_run"]["suite_sha256"] = first.suite_sha256;
+    out.suite["as_run"].erase("threads");
+  }
+  for (const auto& of_case : parts) {
+    out.runs.push_back(join_parts(of_case, per_case));
+  }
+  // Aggregates and pairs need every sample of every controller: computed here, from the joined
+  // samples, by the code one process runs.
+  summarize_samples(out);
+  return out;
+}
+
+void merge_shard_files(const std::vector<std::string>& paths, const std::string& output, std::ostream& os) {
+  std::vector<ShardInput> in;
+  for (const auto& path : paths) {
+    try {
+      in.push_back({path, read_report(path)});
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const std::runtime_error& e) {  // unreadable or not a report: bad input, like a bad shard
+      throw ConfigError(e.what());
+    }
+  }
+  const Report r = merge_shards(in);
+  write_atomically(r, output);
+  os << "merged " << in.size() << " shards, " << r.runs.size() << " runs: " << output << "\n";
+}
+
+}  // namespace ctrlbench::report

@@ -1,0 +1,56 @@
+// The ctrlbench command line: the subcommands of cli/subcommands.cpp, exit 2 for bad
+// input, 3 for an internal error.
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "bench/builtins.hpp"
+#include "cli/subcommand.hpp"
+#include "core/build_info.hpp"
+#include "core/config_error.hpp"
+#include "core/interrupts.hpp"
+#include "plugins/loader.hpp"
+
+namespace {
+
+using namespace ctrlbench;
+
+// The built-ins, every plugin on CTRLBENCH_PLUGIN_PATH, then those given with --plugin.
+Registries load_registries(const std::vector<std::string>& plugins) {
+  Registries reg = builtin_registries();
+  if (const char* dirs = std::getenv("CTRLBENCH_PLUGIN_PATH")) {
+    for (const auto& path : plugins_on_path(dirs)) load_plugin(path, reg);
+  }
+  for (const auto& path : plugins) load_plugin(path, reg);
+  return reg;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ctrlbench: benchmark and compare feedback controllers (TSM+SMDO of Li & Yang 2014, "
+               "PID, boundary-layer SMC, TSM) on shared plants and references."};
+  app.set_version_flag("--version", std::string("ctrlbench ") + build_info::kVersion);
+  app.require_subcommand(1, 1);
+  cli::CliState state;
+  for (const cli::Subcommand& s : cli::subcommands()) s.add(*app.add_subcommand(s.name, s.summary), state);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  handle_interrupts();
+
+  try {
+    return state.action(load_registries(state.plugins));
+  } catch (const ConfigError& e) {
+    std::cerr << "ctrlbench: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ctrlbench: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

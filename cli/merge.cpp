@@ -1,0 +1,24 @@
+// ctrlbench merge: shard reports into the report one process would have written.
+#include <iostream>
+#include <memory>
+
+#include "cli/subcommand.hpp"
+#include "bench/shard/merge.hpp"
+
+namespace ctrlbench::cli {
+
+void add_merge(CLI::App& sub, CliState& state) {
+  struct MergeArgs {
+    std::vector<std::string> shards;
+    std::string out;
+  };
+  auto args = std::make_shared<MergeArgs>();
+  sub.add_option("shards", args->shards, "the N shard reports, in any order")->required();
+  sub.add_option("-o,--output", args->out, "merged report, written atomically")->required();
+  on_parsed(sub, state, [args](const Registries&) {
+    report::merge_shard_files(args->shards, args->out, std::cout);
+    return 0;
+  });
+}
+
+}  // namespace ctrlbench::cli

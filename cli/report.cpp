@@ -1,0 +1,36 @@
+// ctrlbench report: the HTML comparison page of a report.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include <unistd.h>
+
+#include "cli/inputs.hpp"
+#include "cli/subcommand.hpp"
+#include "reports/page/html_job.hpp"
+
+namespace ctrlbench::cli {
+
+void add_report(CLI::App& sub, CliState& state) {
+  struct PageArgs {
+    std::string in;
+    std::string out;
+  };
+  auto args = std::make_shared<PageArgs>();
+  sub.add_option("report", args->in, "a report of `ctrlbench run`")->required();
+  sub.add_option("--out", args->out, "directory for index.html and its figures")->required();
+  add_plugin_option(sub, state);
+  on_parsed(sub, state, [args](const Registries& reg) {
+    const report::Report r = read_report_or_fail(args->in);
+    Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
+    try {
+      render_html(r, reg, args->out, "", progress);
+    } catch (const ConfigError& e) {  // the report's suite cannot be run again
+      throw ConfigError(args->in + ": " + e.what());
+    }
+    std::cout << "page: " << (std::filesystem::path(args->out) / "index.html").string() << "\n";
+    return 0;
+  });
+}
+
+}  // namespace ctrlbench::cli

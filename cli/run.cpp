@@ -1,0 +1,119 @@
+// ctrlbench run: a suite, or one shard of it, into a report (and a page).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include <unistd.h>
+
+#include "cli/inputs.hpp"
+#include "cli/subcommand.hpp"
+#include "reports/page/html_job.hpp"
+#include "bench/preflight.hpp"
+#include "bench/run_estimate.hpp"
+#include "bench/runner.hpp"
+#include "bench/shard/shard.hpp"
+#include "core/run_guard.hpp"
+#include "core/scratch.hpp"
+#include "reports/summary.hpp"
+
+namespace ctrlbench::cli {
+namespace {
+
+struct RunArgs {
+  std::string suite;
+  std::string out = "reports/latest.json";
+  RunOptions options;
+  bool no_timing = false;
+  std::string html;
+  std::string shard;
+  std::size_t list_shards = 0;
+  long long max_steps = RunLimits{}.max_steps;
+  bool force = false;
+};
+
+int run_command(const Registries& reg, RunArgs args) {
+  const Suite suite = resolve_suite(args.suite, reg);  // every error before anything runs
+  args.options.timing = !args.no_timing;
+  expand_cases(suite, args.options.filter);            // a filter that selects nothing, too
+  Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
+  std::cerr << "suite " << suite.name << " (" << suite.source << "), dt = " << suite.sim.dt_s << " s"
+            << (args.options.full ? ", full length" : "") << "\n";
+  // Without --traces, the page's traces are temporary.
+  const bool page_traces = !args.html.empty() && args.options.traces_dir.empty();
+  if (page_traces) args.options.traces_dir = (std::filesystem::path(args.html) / ".traces").string();
+  if (!args.shard.empty() && !args.html.empty()) {
+    throw ConfigError("--html: not with --shard (merge the shards, then ctrlbench report MERGED --out DIR)");
+  }
+  if (args.list_shards > 0) {
+    write_shard_plan(std::cout, suite, reg, args.options, args.list_shards);
+    return 0;
+  }
+  check_run_targets({args.out, page_traces ? "" : args.options.traces_dir, args.html, suite.source});
+  const RunEstimate estimate = estimate_run(
+      suite, args.shard.empty() ? expand_cases(suite, args.options.filter)
+                                : select_shard(suite, reg, args.options, parse_shard_spec(args.shard)).cases,
+      reg, args.options);
+  write_estimate(std::cerr, estimate);
+  if (!args.force) check_estimate(estimate, machine_limits(args.max_steps, args.options.traces_dir));
+  const RunGuard guard(
+      "ctrlbench: exit() was called during the run (by a plugin?); no report was written." +
+          std::string(args.options.isolate ? "" : " Rerun with --isolate: each case then runs in its own process, "
+                                                  "one that exits ends as crashed and the suite goes on."),
+      args.options.isolate ? "ctrlbench: crashed during the run; no report was written."
+                           : "ctrlbench: crashed during the run; no report was written. If a plugin is at fault, "
+                             "rerun with --isolate: each case then runs in its own process, one that crashes ends "
+                             "as crashed and the suite goes on.");
+  std::optional<ScratchPath> page_scratch;  // removed on every way out, an interrupt included
+  if (page_traces) page_scratch.emplace(args.options.traces_dir);
+  const report::Report r = args.shard.empty() ? run_suite(suite, reg, args.options, progress)
+                                              : run_shard(suite, reg, args.options, parse_shard_spec(args.shard), progress);
+  report::write_atomically(r, args.out);
+  report::write_summary(std::cout, r);
+  std::cout << "\nreport: " << args.out << "\n";
+  if (!args.html.empty()) {
+    render_html(r, reg, args.html, args.options.traces_dir, progress);
+    std::cout << "page: " << (std::filesystem::path(args.html) / "index.html").string() << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_run(CLI::App& sub, CliState& state) {
+  auto args = std::make_shared<RunArgs>();
+  sub.add_option("suite", args->suite, "suite file (JSON) or built-in suite name (`ctrlbench list suites`); "
+                                       "default: li2014, the paper's Section 4");
+  sub.add_option("-o,--output", args->out, "report file, written atomically")->capture_default_str();
+  sub.add_option("--threads", args->options.threads, "simulation threads (default: the cores); results are "
+                                                     "bit-identical whatever the count");
+  sub.add_option("--filter", args->options.filter, "run only cases whose id (controller/plant/reference) "
+                                                   "matches this regular expression");
+  sub.add_option("--traces", args->options.traces_dir, "write each case's trace (t, r, y, e, u, probes) as CSV here");
+  sub.add_flag("--full", args->options.full, "run the paper's full lengths (e.g. 100 and 1000 stairs) instead "
+                                             "of the suite's shortened ones");
+  sub.add_flag("--no-timing", args->no_timing, "skip the per-step timing phase");
+  sub.add_option("--html", args->html, "also write a comparison page DIR/index.html (figures by gnuplot)");
+  sub.add_flag("--isolate", args->options.isolate,
+               "run each case (and its timing) in a child process: a plugin that crashes or hangs "
+               "gives its case status crashed or timeout, and the suite goes on");
+  sub.add_option("--case-timeout", args->options.case_timeout_s,
+                 "with --isolate: seconds a case may take before it is killed (status timeout)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub.add_option("--shard", args->shard, "run shard I/N only (0 <= I < N): a deterministic part of the work items "
+                                         "(cases x Monte Carlo samples), balanced by steps; merge the N shard "
+                                         "reports with `ctrlbench merge`");
+  sub.add_option("--list-shards", args->list_shards, "print the items and steps of each of N shards, and run nothing")
+      ->check(CLI::Range(std::size_t{1}, kMaxShards));
+  sub.add_option("--max-steps", args->max_steps, "refuse a run of more control periods than this, all cases "
+                                                 "together, unless --force")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub.add_flag("--force", args->force, "run even past --max-steps, this machine's memory or the free disk "
+                                       "space for traces (the estimate printed before every run)");
+  add_plugin_option(sub, state);
+  on_parsed(sub, state, [args](const Registries& reg) { return run_command(reg, *args); });
+}
+
+}  // namespace ctrlbench::cli

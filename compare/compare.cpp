@@ -1,0 +1,483 @@
+#include "compare/compare.hpp"
+
+#include <fnmatch.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <stdexcept>
+
+#include "core/stats/shift.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The id names a case by its labels; parameters are what may change between two reports.
+std::string key_of(const Run& r) { return r.id + "|" + std::to_string(r.seed); }
+
+// {"controller": {"kp": 1}, ...} as {"controller.kp": "1", ...}.
+std::map<std::string, std::string> flat_params(const nlohmann::json& params) {
+  std::map<std::string, std::string> out;
+  if (!params.is_object()) return out;
+  for (const auto& [part, values] : params.items()) {
+    if (!values.is_object()) {
+      out[part] = values.dump();
+      continue;
+    }
+    for (const auto& [name, value] : values.items()) out[part + "." + name] = value.dump();
+  }
+  return out;
+}
+
+void diff_params(const Run& b, const Run& n, std::vector<ParamChange>& out) {
+  const std::pair<const char*, const std::string Run::*> names[] = {
+      {"controller", &Run::controller}, {"plant", &Run::plant}, {"reference", &Run::reference}};
+  for (const auto& [what, member] : names) {
+    if (b.*member != n.*member) out.push_back({b.id, what, b.*member, n.*member});
+  }
+  const auto pb = flat_params(b.params), pn = flat_params(n.params);
+  for (const auto& [name, value] : pb) {
+    const auto it = pn.find(name);
+    if (it == pn.end()) out.push_back({b.id, name, value, "-"});
+    else if (it->second != value) out.push_back({b.id, name, value, it->second});
+  }
+  for (const auto& [name, value] : pn) {
+    if (!pb.count(name)) out.push_back({b.id, name, "-", value});
+  }
+}
+
+Rule rule(std::string metric, Direction d, double abs_tol = 0.0) {
+  Rule r;
+  r.metric = std::move(metric);
+  r.direction = d;
+  r.abs_tol = abs_tol;
+  return r;
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+// Instruction counts are exact for one binary: no statistics, a relative tolerance (the
+// "instructions" rule, +2 % by default). Judged where both reports measured them; the host
+// does not matter (the count is the binary's, not the machine's).
+void judge_instructions(const Run& b, double next, double base, const char* what, const Policy& policy,
+                        Comparison& c) {
+  if (base <= 0) return;
+  const Rule* rule = policy.rule_for("instructions");
+  if (!rule || rule->direction == Direction::ignore) return;
+  if (next <= 0) {
+    c.problems.push_back(b.id + ": instructions per step (" + what + ") is in the base, not measured in the new report");
+    return;
+  }
+  if (std::abs(next - base) <= std::max(rule->abs_tol, rule->rel_tol * base)) return;
+  Change ch{b.id, std::string("instructions per step (") + what + ")", base, next, next / base, 0, 1, "",
+            "instructions"};
+  if (rule->direction == Direction::informational) {
+    ch.verdict = "changed";
+  } else {
+    ch.verdict = next > base ? "regressed" : "improved";
+  }
+  c.changes.push_back(ch);
+}
+
+// Sample i of both sets is the same plant and noise: the same uncertainty seed and count
+// (the run's id and seed are matched already) and the same draws, which a changed
+// "uncertainty" block with the same seed would not give.
+bool same_draws(const SampleSet& a, const SampleSet& b) {
+  return a.seed == b.seed && a.status.size() == b.status.size() && a.drawn == b.drawn;
+}
+
+// Sample i's value of `metric` as judged (|x| for a signed error whose size counts), NaN where
+// it does not enter: a sample not ok, or without a value. failure_rate's value is the sample's
+// failure, 1 or 0, over every sample.
+double sample_value(const SampleSet& s, const std::vector<double>* values, std::size_t i, Direction d) {
+  if (!values) return s.status[i] != "ok" ? 1.0 : 0.0;
+  const double x = (*values)[i];
+  if (s.status[i] != "ok" || !std::isfinite(x)) return kNaN;
+  return d == Direction::abs_lower ? std::abs(x) : x;
+}
+
+// The shift interval's alpha: the rule's, kept where Student's t quantile is defined and the
+// interval means something.
+double shift_alpha(const Rule& rule) { return std::clamp(rule.alpha, 1e-12, 0.5); }
+
+// The shift of `metric` between two Monte Carlo runs, paired where they drew the same samples
+// (`paired`, same_draws); none where a run has no samples of it or a side has fewer than two
+// values (the means judge).
+std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, bool paired, const std::string& metric,
+                                         const Rule& rule) {
+  if (!b.samples || !n.samples) return std::nullopt;
+  const SampleSet &sb = *b.samples, &sn = *n.samples;
+  const std::vector<double>*vb = nullptr, *vn = nullptr;
+  if (metric != "failure_rate") {
+    const auto ib = sb.metrics.find(metric), in = sn.metrics.find(metric);
+    if (ib == sb.metrics.end() || in == sn.metrics.end()) return std::nullopt;
+    vb = &ib->second;
+    vn = &in->second;
+  }
+  const double alpha = shift_alpha(rule);
+  std::vector<double> xb, xn;
+  stats::Shift shift;
+  if (paired) {
+    for (std::size_t i = 0; i < sb.status.size(); ++i) {
+      const double x = sample_value(sb, vb, i, rule.direction), y = sample_value(sn, vn, i, rule.direction);
+      if (std::isnan(x) || std::isnan(y)) continue;
+      xb.push_back(x);
+      xn.push_back(y);
+    }
+    shift = stats::paired_shift(xb, xn, alpha);
+  } else {
+    for (std::size_t i = 0; i < sb.status.size(); ++i) {
+      if (const double x = sample_value(sb, vb, i, rule.direction); !std::isnan(x)) xb.push_back(x);
+    }
+    for (std::size_t i = 0; i < sn.status.size(); ++i) {
+      if (const double y = sample_value(sn, vn, i, rule.direction); !std::isnan(y)) xn.push_back(y);
+    }
+    shift = stats::welch_shift(xb, xn, alpha);
+  }
+  if (!shift.defined()) return std::nullopt;
+  return shift;
+}
+
+// Whether next is worse than base by `rule`'s direction (values already |x| for abs_lower).
+bool worse(const Rule& rule, double base, double next) {
+  switch (rule.direction) {
+    case Direction::lower: return next > base;
+    case Direction::higher: return next < base;
+    case Direction::abs_lower: return std::abs(next) > std::abs(base);
+    default: return true;  // two_sided: any change
+  }
+}
+
+}  // namespace
+
+Policy Policy::builtin() {
+  Policy p;
+  p.rules = {rule("timing", Direction::lower), rule("instructions", Direction::lower)};
+  p.rules.back().rel_tol = 0.02;
+  for (const MetricInfo& m : metric_table()) {
+    Rule r = rule(std::string(m.name), m.direction, m.abs_tol);
+    r.rel_tol = m.rel_tol;
+    p.rules.push_back(r);
+  }
+  return p;
+}
+
+Policy Policy::parse(const nlohmann::json& j, const std::string& source) {
+  auto fail = [&](const std::string& what) { throw std::invalid_argument(source + ": " + what); };
+  if (!j.is_object()) fail("expected an object with \"rules\"");
+  for (const auto& [k, v] : j.items()) {
+    if (k != "rules" && k != "replace_defaults") fail(k + ": unknown key; expected rules, replace_defaults");
+  }
+  Policy p;
+  const auto& rules = j.value("rules", nlohmann::json::array());
+  if (!rules.is_array()) fail("rules: expected a list");
+  for (std::size_t i = 0; i < rules.size(); ++i) {
+    const std::string at = "rules[" + std::to_string(i) + "]";
+    const auto& r = rules[i];
+    if (!r.is_object() || !r.contains("metric") || !r.at("metric").is_string()) fail(at + ".metric: expected a string");
+    Rule out;
+    out.metric = r.at("metric").get<std::string>();
+    for (const auto& [k, v] : r.items()) {
+      if (k == "metric") continue;
+      if (k == "direction") {
+        if (!v.is_string() || !parse_direction(v.get<std::string>(), out.direction)) {
+          fail(at + ".direction: expected lower, higher, abs_lower, two_sided, informational or ignore, got " +
+               v.dump());
+        }
+      } else if (k == "rel_tol" || k == "abs_tol" || k == "alpha" || k == "min_effect") {
+        if (!v.is_number() || v.get<double>() < 0) fail(at + "." + k + ": expected a non-negative number, got " + v.dump());
+        const double x = v.get<double>();
+        (k == "rel_tol" ? out.rel_tol : k == "abs_tol" ? out.abs_tol : k == "alpha" ? out.alpha : out.min_effect) = x;
+      } else {
+        fail(at + "." + k + ": unknown key; expected metric, direction, rel_tol, abs_tol, alpha, min_effect");
+      }
+    }
+    p.rules.push_back(out);
+  }
+  const auto replace = j.value("replace_defaults", false);
+  if (!replace) {
+    for (auto& r : builtin().rules) p.rules.push_back(r);
+  }
+  return p;
+}
+
+const Rule* Policy::rule_for(const std::string& metric) const {
+  for (const auto& r : rules) {
+    if (fnmatch(r.metric.c_str(), metric.c_str(), 0) == 0) return &r;
+  }
+  return nullptr;
+}
+
+bool Comparison::regressed() const {
+  return !missing.empty() || !problems.empty() ||
+         std::any_of(changes.begin(), changes.end(), [](const Change& c) { return c.verdict == "regressed"; });
+}
+
+std::vector<std::string> Comparison::alarms() const {
+  std::vector<std::string> out;
+  for (const char* kind : {"accuracy", "wall_time", "instructions"}) {
+    if (std::any_of(changes.begin(), changes.end(),
+                    [kind](const Change& c) { return c.verdict == "regressed" && c.kind == kind; })) {
+      out.emplace_back(kind);
+    }
+  }
+  if (!missing.empty() || !problems.empty()) out.emplace_back("problems");
+  return out;
+}
+
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b) {
+  const double n1 = static_cast<double>(a.size()), n2 = static_cast<double>(b.size());
+  if (a.empty() || b.empty()) return 1.0;
+  std::vector<std::pair<double, int>> all;
+  for (double x : a) all.push_back({x, 0});
+  for (double x : b) all.push_back({x, 1});
+  std::sort(all.begin(), all.end());
+  const double n = n1 + n2;
+  double rank_a = 0.0, ties = 0.0;
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i;
+    while (j < all.size() && all[j].first == all[i].first) ++j;
+    const double avg = (static_cast<double>(i) + static_cast<double>(j) + 1.0) / 2.0;  // ranks i+1 … j
+    const double t = static_cast<double>(j - i);
+    ties += t * t * t - t;
+    for (std::size_t k = i; k < j; ++k) rank_a += all[k].second == 0 ? avg : 0.0;
+    i = j;
+  }
+  const double u = rank_a - n1 * (n1 + 1) / 2;
+  const double var = n1 * n2 / 12.0 * ((n + 1) - ties / (n * (n - 1)));
+  if (var <= 0) return 1.0;  // every value equal
+  const double z = (std::abs(u - n1 * n2 / 2) - 0.5) / std::sqrt(var);  // continuity correction
+  return std::erfc(std::max(z, 0.0) / std::sqrt(2.0));
+}
+
+std::string timing_host(const Report& r, const Run& run) {
+  if (run.timing && !run.timing->host.empty()) return run.timing->host;
+  return r.context.is_object() ? r.context.value("host", std::string("unknown")) : "unknown";
+}
+
+Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize) {
+  Comparison c;
+  if (base.runs.empty()) c.problems.push_back("the base report has no runs: nothing to gate on");
+  std::map<std::string, const Run*> by_key;
+  for (const Run& r : next.runs) {
+    if (!by_key.emplace(key_of(r), &r).second) c.problems.push_back("new report: two runs are the same case: " + r.id);
+  }
+  std::map<std::string, bool> base_keys;
+  for (const Run& r : base.runs) {
+    if (!base_keys.emplace(key_of(r), true).second) c.problems.push_back("base report: two runs are the same case: " + r.id);
+  }
+  std::map<std::string, bool> seen;
+  auto calibration = [](const Report& r) {
+    return r.context.is_object() ? r.context.value("calibration_kernel_ns", 0.0) : 0.0;
+  };
+  const double cal_base = calibration(base);
+  const double cal_next = calibration(next);
+  const double cal_ratio = cal_base > 0 && cal_next > 0 ? cal_next / cal_base : 0.0;
+
+  for (const Run& b : base.runs) {
+    const auto it = by_key.find(key_of(b));
+    if (it == by_key.end()) {
+      c.missing.push_back(b.id);
+      continue;
+    }
+    const Run& n = *it->second;
+    seen[key_of(b)] = true;
+    ++c.matched;
+    diff_params(b, n, c.param_changes);
+    const bool paired = b.samples && n.samples && same_draws(*b.samples, *n.samples);
+    if (b.samples && n.samples) ++(paired ? c.paired_runs : c.unpaired_runs);
+    if (scope != Scope::timing && scope != Scope::instructions) {
+      if (b.status != n.status) {
+        Change ch{b.id, "status (" + b.status + " -> " + n.status + ")", 0, 0, 0, 0, 1, ""};
+        ch.verdict = b.status == "ok" ? "regressed" : (n.status == "ok" ? "improved" : "regressed");
+        c.changes.push_back(ch);
+      }
+      std::map<std::string, bool> metrics;
+      for (const auto& [k, v] : b.metrics) metrics[k] = true;
+      for (const auto& [k, v] : n.metrics) metrics[k] = true;
+      for (const auto& [name, unused] : metrics) {
+        const Rule* rule = policy.rule_for(name);
+        if (!rule) {
+          c.problems.push_back(b.id + ": metric " + name +
+                               " has no rule: add it to metrics/metric_table.cpp or give a policy rule");
+          continue;
+        }
+        if (rule->direction == Direction::ignore) continue;
+        const auto bi = b.metrics.find(name), ni = n.metrics.find(name);
+        if (ni == n.metrics.end() && bi != b.metrics.end() && n.status == b.status) {
+          c.problems.push_back(b.id + ": metric " + name + " is in the base, missing from the new report");
+          continue;
+        }
+        if (bi == b.metrics.end() || ni == n.metrics.end()) continue;  // new, or a status change already judged
+        if (const auto shift = sample_shift(b, n, paired, name, *rule)) {
+          // A Monte Carlo mean: a shift counts when its interval excludes 0 (not noise) and it
+          // exceeds the tolerance (not the last bits).
+          const double tol = std::max(rule->abs_tol, rule->rel_tol * std::abs(shift->base_mean));
+          if (std::abs(shift->diff) <= tol) continue;
+          if (!shift->excludes_zero()) {
+            ++c.within_noise;
+            continue;
+          }
+          const double x = shift->base_mean, y = shift->next_mean;
+          Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
+          ch.rule = shift->paired ? "paired" : "unpaired";
+          ch.ci_lo = shift->ci.lo;
+          ch.ci_hi = shift->ci.hi;
+          ch.ci_level = 1 - shift_alpha(*rule);
+          // |x| already for abs_lower: up is worse for every direction but higher.
+          const bool worse_shift = rule->direction == Direction::higher
+                                       ? shift->diff < 0
+                                       : rule->direction == Direction::two_sided || shift->diff > 0;
+          ch.verdict = rule->direction == Direction::informational ? "changed"
+                       : worse_shift                                 ? "regressed"
+                                                                     : "improved";
+          c.changes.push_back(ch);
+          continue;
+        }
+        const double x = bi->second, y = ni->second;
+        Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
+        if (std::isnan(x) || std::isnan(y)) {  // a value appeared or vanished (a step that stopped settling)
+          if (std::isnan(x) == std::isnan(y)) continue;
+          ch.verdict = std::isnan(y) ? "regressed" : "improved";
+          c.changes.push_back(ch);
+          continue;
+        }
+        if (std::abs(y - x) <= std::max(rule->abs_tol, rule->rel_tol * std::abs(x))) continue;
+        if (rule->direction == Direction::informational) {
+          ch.verdict = "changed";
+          c.changes.push_back(ch);
+          continue;
+        }
+        ch.verdict = worse(*rule, x, y) ? "regressed" : "improved";
+        c.changes.push_back(ch);
+      }
+    }
+    if (scope != Scope::accuracy && b.timing && n.timing) {
+      judge_instructions(b, n.timing->instructions_per_step, b.timing->instructions_per_step, "step", policy, c);
+      judge_instructions(b, n.timing->loop_instructions_per_step, b.timing->loop_instructions_per_step,
+                         "closed loop", policy, c);
+    }
+    if (scope != Scope::accuracy && scope != Scope::instructions && b.timing && n.timing) {
+      const Rule* rule = policy.rule_for("timing");
+      if (!rule || rule->direction == Direction::ignore) continue;
+      const double mb = mean(b.timing->sketch_ns), mn = mean(n.timing->sketch_ns);
+      if (mb <= 0) continue;
+      if (const std::string hb = timing_host(base, b), hn = timing_host(next, n); hb != hn) {
+        c.timed_on_other_hosts.push_back(b.id + ": " + hb + " -> " + hn);
+        if (!normalize) continue;
+      }
+      Change ch{b.id, "timing (mean step, ns)", mb, mn, mn / mb, cal_ratio > 0 ? mn / mb / cal_ratio : 0.0,
+                mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns), "", "wall_time"};
+      const double judged = normalize && cal_ratio > 0 ? ch.normalized_ratio : ch.ratio;
+      if (ch.p_value >= rule->alpha) continue;
+      if (judged > 1 + rule->min_effect) ch.verdict = "regressed";
+      else if (judged < 1 / (1 + rule->min_effect)) ch.verdict = "improved";
+      else continue;
+      c.changes.push_back(ch);
+    }
+  }
+  for (const Run& n : next.runs) {
+    if (!seen.count(key_of(n))) c.added.push_back(n.id);
+  }
+  if (c.matched == 0 && !base.runs.empty()) {
+    c.problems.push_back("no run of the new report has the id of a run of the base: reports of two suites?");
+  }
+  return c;
+}
+
+void write_text(std::ostream& os, const Comparison& c, bool md) {
+  char line[512];
+  if (!c.param_changes.empty()) {
+    os << (md ? "**Parameters changed** (runs matched by id):\n\n| run | parameter | base | new |\n|---|---|---|---|\n"
+              : "parameters changed (runs matched by id):\n");
+    for (const auto& p : c.param_changes) {
+      const char* fmt = md ? "| %s | %s | %s | %s |\n" : "  %-34s %-26s %s -> %s\n";
+      std::snprintf(line, sizeof line, fmt, p.id.c_str(), p.param.c_str(), p.base.c_str(), p.next.c_str());
+      os << line;
+    }
+    os << "\n";
+  }
+  if (c.paired_runs + c.unpaired_runs > 0) {
+    std::snprintf(line, sizeof line,
+                  "%sMonte Carlo runs: accuracy judged by the interval of each mean's shift (a change: the interval "
+                  "excludes 0 and the shift exceeds the tolerance), paired on the same draws for %zu run(s), unpaired "
+                  "(Welch) for %zu; %zu shift(s) beyond tolerance were within the noise.%s\n\n",
+                  md ? "*" : "", c.paired_runs, c.unpaired_runs, c.within_noise, md ? "*" : "");
+    os << line;
+  }
+  if (c.changes.empty()) {
+    os << "no metric changed beyond the policy's tolerances\n";
+  } else {
+    if (md) os << "| run | metric | base | new | ratio | normalized | verdict |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& ch : c.changes) {
+      char norm[32] = "-";
+      if (ch.normalized_ratio > 0) std::snprintf(norm, sizeof norm, "%.3f", ch.normalized_ratio);
+      const char* fmt = md ? "| %s | %s | %.6g | %.6g | %.4g | %s | %s |\n" : "%-34s %-28s %12.6g %12.6g %8.4g %10s  %s\n";
+      std::string verdict = ch.verdict;
+      if (ch.rule != "means") {
+        char ci[128];
+        std::snprintf(ci, sizeof ci, " (%s %.4g %% CI of the shift [%.4g, %.4g])", ch.rule.c_str(), 100 * ch.ci_level,
+                      ch.ci_lo, ch.ci_hi);
+        verdict += ci;
+      }
+      std::snprintf(line, sizeof line, fmt, ch.id.c_str(), ch.metric.c_str(), ch.base, ch.next, ch.ratio, norm,
+                    verdict.c_str());
+      os << line;
+    }
+  }
+  for (const auto& id : c.missing) os << (md ? "- " : "") << "missing in the new report: " << id << "\n";
+  for (const auto& id : c.added) os << (md ? "- " : "") << "new in the new report: " << id << "\n";
+  if (!c.timed_on_other_hosts.empty()) {
+    os << (md ? "\n**" : "") << "WARNING: " << c.timed_on_other_hosts.size()
+       << " run(s) timed on different hosts: raw per-step times of two machines are not comparable. Without "
+          "--normalize their timing was not judged; with it, only by the calibration-normalised ratio."
+       << (md ? "**" : "") << "\n";
+    for (const auto& what : c.timed_on_other_hosts) os << (md ? "- " : "  ") << what << "\n";
+  }
+  for (const auto& p : c.problems) os << (md ? "- " : "") << "cannot judge: " << p << "\n";
+  if (!c.regressed()) {
+    os << "ok: nothing regressed\n";
+    return;
+  }
+  os << "REGRESSED:";
+  const char* sep = " ";
+  for (const auto& kind : c.alarms()) {
+    os << sep << (kind == "wall_time" ? "wall time (statistical test)"
+                  : kind == "instructions" ? "instruction count (exact)"
+                                           : kind);
+    sep = ", ";
+  }
+  os << "\n";
+}
+
+nlohmann::json to_json(const Comparison& c) {
+  nlohmann::json changes = nlohmann::json::array();
+  for (const auto& ch : c.changes) {
+    changes.push_back({{"id", ch.id}, {"metric", ch.metric}, {"base", ch.base}, {"new", ch.next},
+                       {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
+                       {"verdict", ch.verdict}, {"kind", ch.kind}, {"rule", ch.rule}});
+    if (ch.rule != "means") {
+      changes.back()["ci"] = {ch.ci_lo, ch.ci_hi};
+      changes.back()["ci_level"] = ch.ci_level;
+    }
+  }
+  nlohmann::json params = nlohmann::json::array();
+  for (const auto& p : c.param_changes) {
+    params.push_back({{"id", p.id}, {"param", p.param}, {"base", p.base}, {"new", p.next}});
+  }
+  return {{"changes", changes}, {"param_changes", params}, {"matched", c.matched}, {"missing", c.missing},
+          {"added", c.added}, {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems},
+          {"regressed", c.regressed()}, {"alarms", c.alarms()},
+          {"monte_carlo", {{"paired_runs", c.paired_runs}, {"unpaired_runs", c.unpaired_runs},
+                           {"within_noise", c.within_noise}}}};
+}
+
+}  // namespace ctrlbench::report

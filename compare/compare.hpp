@@ -1,0 +1,109 @@
+#pragma once
+/// @file
+/// Comparing two reports, the CI gate: runs are matched by id (labels, where given) and seed,
+/// so a retuned controller is the same run with other parameters, and the parameter change is
+/// reported beside the metric change; every metric is judged by a policy. Accuracy is deterministic and
+/// gets relative tolerances; timing is noisy and is judged by a Mann-Whitney U test on the
+/// two runs' per-step time sketches together with a minimum effect size, so a rerun of the
+/// same binary does not alarm. Instruction counts (`ctrlbench cost`) are exact for one binary
+/// and get a tight relative tolerance (+2 % by default): the speed gate that a CI runner's
+/// noise cannot trip. Each alarm says which of the three kinds fired. A Monte Carlo run
+/// (schema 2) is judged on its samples: a metric regresses when the (1 − alpha) interval of
+/// its mean's shift excludes 0 and the shift exceeds the tolerance, the interval paired when
+/// both reports drew the same samples and Welch's otherwise (core/stats/shift.hpp).
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "metrics/metric_table.hpp"
+#include "results/report.hpp"
+
+namespace ctrlbench::report {
+
+struct Rule {
+  std::string metric;  ///< glob (fnmatch); "timing" is the per-step time, "instructions" the
+                       ///< instructions per step of the step and of the closed loop
+  Direction direction = Direction::lower;
+  double rel_tol = 1e-6;     ///< accuracy: |new − base| ≤ max(abs_tol, rel_tol·|base|) is no change
+  double abs_tol = 0.0;
+  double alpha = 1e-3;       ///< timing: significance of the Mann-Whitney test; Monte Carlo
+                             ///< accuracy: the shift's interval has level 1 − alpha
+  double min_effect = 0.2;   ///< timing: and a mean ratio beyond 1 ± min_effect
+};
+
+struct Policy {
+  std::vector<Rule> rules;  ///< first match wins
+  /// The built-in policy: the timing rule, then one rule per metric of the metric table
+  /// (metrics/metric_table.cpp). A metric no rule matches is a failure, not a pass.
+  static Policy builtin();
+  /// {"rules": [{"metric", "direction", "rel_tol", "abs_tol", "alpha", "min_effect"}],
+  ///  "replace_defaults": false}: the file's rules, then the built-in ones unless replaced.
+  /// Throws std::invalid_argument naming `source` and the key.
+  static Policy parse(const nlohmann::json& j, const std::string& source);
+  const Rule* rule_for(const std::string& metric) const;
+};
+
+struct Change {
+  std::string id, metric;
+  double base = 0, next = 0, ratio = 0;
+  double normalized_ratio = 0;  ///< timing: ratio / (calibration ratio), 0 when unknown
+  double p_value = 1;           ///< timing
+  std::string verdict;          ///< regressed | improved | changed (informational metrics)
+  std::string kind = "accuracy";  ///< accuracy | wall_time | instructions: which test judged it
+  /// Which rule judged an accuracy change: "means" (one value a side: the tolerance alone),
+  /// "paired" or "unpaired" (Monte Carlo: the interval of the shift, then the tolerance).
+  std::string rule = "means";
+  double ci_lo = 0, ci_hi = 0;  ///< paired, unpaired: the interval of next − base
+  double ci_level = 0;          ///< its level, 1 − alpha
+};
+
+/// A parameter of a matched run that differs between the reports, or the registered name of
+/// its controller, plant or reference. Values are JSON text ("-": absent on that side).
+struct ParamChange {
+  std::string id;
+  std::string param;  ///< "controller.kp", "plant.k", ..., or "controller" for the name
+  std::string base, next;
+};
+
+struct Comparison {
+  std::vector<Change> changes;
+  std::vector<ParamChange> param_changes;
+  std::size_t matched = 0;           ///< runs of the base found in the new report
+  std::vector<std::string> missing;  ///< in the base, not in the new report
+  std::vector<std::string> added;    ///< in the new report, not in the base
+  /// Runs whose timing was not judged: timed on two hosts ("id: HOST -> HOST"), without
+  /// `normalize`. Raw per-step times of two machines say nothing about a change.
+  std::vector<std::string> timed_on_other_hosts;
+  /// What the gate cannot judge, each naming the run and the metric: a base with no runs,
+  /// duplicate runs, a metric of the base missing from the new report, a metric no rule
+  /// covers, no run matched at all. Each fails the gate, as does a missing run.
+  std::vector<std::string> problems;
+  /// Monte Carlo runs matched with samples on both sides, by the interval that judged them,
+  /// and the shifts beyond tolerance whose interval held 0 (noise, not listed as changes).
+  std::size_t paired_runs = 0, unpaired_runs = 0, within_noise = 0;
+  bool regressed() const;
+  /// The kinds (Change::kind) with a regression, and "problems" for what could not be
+  /// judged; empty when nothing regressed.
+  std::vector<std::string> alarms() const;
+};
+
+/// timing: wall time and instruction counts; instructions: the counts alone.
+enum class Scope { all, accuracy, timing, instructions };
+
+/// `normalize`: judge timing on ratios divided by the calibration kernels' ratio (the only
+/// timing judged across hosts).
+Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize);
+
+/// The host where `run` of `r` was timed: its timing's, else the report's context's.
+std::string timing_host(const Report& r, const Run& run);
+
+/// Two-sided p-value of the Mann-Whitney U test (normal approximation, tie-corrected).
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b);
+
+void write_text(std::ostream& os, const Comparison& c, bool markdown);
+nlohmann::json to_json(const Comparison& c);
+
+}  // namespace ctrlbench::report

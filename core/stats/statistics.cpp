@@ -1,0 +1,138 @@
+#include "core/stats/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/uniform_int_distribution.hpp>
+
+#include "core/stream_key.hpp"
+
+namespace ctrlbench::stats {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kCachedSizes = 4;  // most metrics of a report share one or two sample counts
+
+// The value at 0-based position `k` of the resample whose counts over sorted `v` are `c`.
+double at_position(std::span<const double> v, const std::uint32_t* c, std::size_t k) {
+  std::size_t seen = 0;
+  for (std::size_t j = 0; j < v.size(); ++j) {
+    seen += c[j];
+    if (seen > k) return v[j];
+  }
+  return v.back();
+}
+
+}  // namespace
+
+double quantile_sorted(std::span<const double> v, double p) {
+  if (v.empty()) return kNaN;
+  const double h = (static_cast<double>(v.size()) - 1) * p;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (h - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+Bootstrap::Bootstrap(std::uint64_t seed, std::size_t resamples) : seed_(seed), resamples_(resamples) {
+  if (resamples < 2) throw std::invalid_argument("bootstrap: at least 2 resamples");
+}
+
+const std::vector<std::uint32_t>& Bootstrap::counts(std::size_t n) {
+  auto it = counts_.find(n);
+  if (it != counts_.end()) return it->second;
+  if (counts_.size() >= kCachedSizes) counts_.clear();  // 2000 × 10 000 samples is 80 MB a size
+  std::vector<std::uint32_t> c(resamples_ * n, 0);
+  boost::random::mt19937_64 engine(stream_seed(StreamKind::bootstrap, seed_, n));
+  boost::random::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  for (std::size_t r = 0; r < resamples_; ++r) {
+    for (std::size_t i = 0; i < n; ++i) ++c[r * n + pick(engine)];
+  }
+  return counts_.emplace(n, std::move(c)).first->second;
+}
+
+Bootstrap::Ci Bootstrap::ci(std::span<const double> values) {
+  if (values.empty()) return {{kNaN, kNaN}, {kNaN, kNaN}};
+  std::vector<double> v(values.begin(), values.end());
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  const std::vector<std::uint32_t>& c = counts(n);
+  std::vector<double> means(resamples_), medians(resamples_);
+  for (std::size_t r = 0; r < resamples_; ++r) {
+    const std::uint32_t* cr = c.data() + r * n;
+    double sum = 0;
+    for (std::size_t j = 0; j < n; ++j) sum += cr[j] * v[j];
+    means[r] = sum / static_cast<double>(n);
+    // The median as quantile_sorted(·, 0.5) takes it: the middle value, or the mean of the two.
+    const double lo = at_position(v, cr, (n - 1) / 2);
+    medians[r] = n % 2 ? lo : 0.5 * (lo + at_position(v, cr, n / 2));
+  }
+  std::sort(means.begin(), means.end());
+  std::sort(medians.begin(), medians.end());
+  return {{quantile_sorted(means, 0.025), quantile_sorted(means, 0.975)},
+          {quantile_sorted(medians, 0.025), quantile_sorted(medians, 0.975)}};
+}
+
+Interval Bootstrap::mean_ci(std::span<const double> values) {
+  if (values.empty()) return {kNaN, kNaN};
+  // The values in their given order: the resample counts index them directly (a mean needs no sort).
+  const std::size_t n = values.size();
+  const std::vector<std::uint32_t>& c = counts(n);
+  std::vector<double> means(resamples_);
+  for (std::size_t r = 0; r < resamples_; ++r) {
+    double sum = 0;
+    for (std::size_t j = 0; j < n; ++j) sum += c[r * n + j] * values[j];
+    means[r] = sum / static_cast<double>(n);
+  }
+  std::sort(means.begin(), means.end());
+  return {quantile_sorted(means, 0.025), quantile_sorted(means, 0.975)};
+}
+
+Summary summarize(std::span<const double> values, bool worst_is_max, Bootstrap& bootstrap) {
+  Summary s;
+  s.n = values.size();
+  if (values.empty()) {
+    s.mean = s.median = s.p5 = s.p95 = s.worst = kNaN;
+    s.mean_ci = s.median_ci = {kNaN, kNaN};
+    return s;
+  }
+  std::vector<double> v(values.begin(), values.end());
+  std::sort(v.begin(), v.end());
+  double sum = 0;
+  for (const double x : values) sum += x;  // in sample order: the same bits as a reader's own sum
+  s.mean = sum / static_cast<double>(v.size());
+  s.median = quantile_sorted(v, 0.5);
+  s.p5 = quantile_sorted(v, 0.05);
+  s.p95 = quantile_sorted(v, 0.95);
+  s.worst = worst_is_max ? v.back() : v.front();
+  const Bootstrap::Ci ci = bootstrap.ci(values);
+  s.mean_ci = ci.mean;
+  s.median_ci = ci.median;
+  return s;
+}
+
+Paired paired(std::span<const double> a, std::span<const double> b, bool lower_is_better, Bootstrap& bootstrap) {
+  if (a.size() != b.size()) throw std::invalid_argument("paired: samples of different lengths");
+  Paired p;
+  p.n = a.size();
+  std::vector<double> d(a.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    d[i] = a[i] - b[i];
+    sum += d[i];
+    if (a[i] == b[i]) {
+      ++p.ties;
+    } else if ((a[i] < b[i]) == lower_is_better) {
+      ++p.a_wins;
+    } else {
+      ++p.b_wins;
+    }
+  }
+  p.mean_diff = p.n ? sum / static_cast<double>(p.n) : kNaN;
+  p.ci = bootstrap.mean_ci(d);
+  return p;
+}
+
+}  // namespace ctrlbench::stats

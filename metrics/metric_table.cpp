@@ -1,0 +1,107 @@
+#include "metrics/metric_table.hpp"
+
+#include <array>
+#include <stdexcept>
+
+namespace ctrlbench::report {
+namespace {
+
+// Accuracy is deterministic: the relative tolerance absorbs the last bits another compiler
+// or flag may change, the absolute one the values that are zero up to rounding (an error of
+// 1e-15 m is far below any sensor). A real change is orders of magnitude larger.
+constexpr double kRel = 1e-6;
+// The integrals' floors are the metre floor over a microsecond: a floor of 1e-24 m²·s (as
+// once) swallowed a 1.5x change of a sine's ISE of 1e-27 m²·s.
+constexpr double kMetres = 1e-15;       // m
+constexpr double kIae = 1e-21;          // m·s
+constexpr double kIse = 1e-36;          // m²·s
+constexpr double kItae = 1e-27;         // m·s²
+constexpr double kOther = 1e-12;
+
+constexpr std::array kTable{
+    MetricInfo{"rmse_m", "m", Direction::lower, kRel, kMetres, "RMSE nm", 1e9, "%.4g", "root mean square of e = y - r"},
+    MetricInfo{"max_abs_error_m", "m", Direction::lower, kRel, kMetres, "max|e| nm", 1e9, "%.4g", "largest |e|"},
+    MetricInfo{"error_at_max_m", "m", Direction::abs_lower, kRel, kMetres, "e at max nm", 1e9, "%.4g",
+               "the signed e where |e| is largest"},
+    MetricInfo{"time_at_max_s", "s", Direction::informational, kRel, kOther, "t at max ms", 1e3, "%.4g",
+               "when |e| is largest"},
+    MetricInfo{"iae", "m*s", Direction::lower, kRel, kIae, "IAE nm*s", 1e9, "%.4g", "integral of |e|"},
+    MetricInfo{"ise", "m^2*s", Direction::lower, kRel, kIse, "ISE nm^2*s", 1e18, "%.4g", "integral of e^2"},
+    MetricInfo{"itae", "m*s^2", Direction::lower, kRel, kItae, "ITAE nm*s^2", 1e9, "%.4g", "integral of t*|e|"},
+    MetricInfo{"u_max_abs_v", "V", Direction::lower, kRel, kOther, "u_max V", 1.0, "%.3g", "largest |u| applied"},
+    MetricInfo{"u_rms_v", "V", Direction::lower, kRel, kOther, "u_rms V", 1.0, "%.3g", "root mean square of u"},
+    MetricInfo{"u_total_variation_v_per_s", "V/s", Direction::lower, kRel, kOther, "TV(u) V/s", 1.0, "%.3g",
+               "sum of |u_k - u_k-1| per second: chattering"},
+    MetricInfo{"saturation_fraction", "1", Direction::lower, kRel, kOther, "saturated %", 100.0, "%.3g",
+               "fraction of steps the commanded u was at or beyond a limit (controller clamp or amplifier)"},
+    MetricInfo{"settling_time_s", "s", Direction::lower, kRel, kOther, "settle ms", 1e3, "%.4g",
+               "step: last exit from the 1 % band"},
+    MetricInfo{"overshoot_pct", "%", Direction::lower, kRel, kOther, "overshoot%", 1.0, "%.3g",
+               "step: peak beyond the target, % of the step"},
+    MetricInfo{"rise_time_s", "s", Direction::lower, kRel, kOther, "rise ms", 1e3, "%.4g", "step: 10 % to 90 %"},
+    MetricInfo{"settling_time_band_s", "s", Direction::lower, kRel, kOther, "settle band ms", 1e3, "%.4g",
+               "step: last exit from the absolute band settle_band_m"},
+    MetricInfo{"post_rise_max_abs_error_m", "m", Direction::lower, kRel, kMetres, "max|e| after rise nm", 1e9, "%.4g",
+               "step: largest |e| once the output first reached 90 % of the step"},
+    MetricInfo{"steady_state_error_m", "m", Direction::abs_lower, kRel, kMetres, "e_ss nm", 1e9, "%.4g",
+               "mean e over the last 10 %"},
+    MetricInfo{"stairs", "1", Direction::two_sided, 0.0, 0.0, "stairs", 1.0, "%.0f", "staircase: stairs run"},
+    MetricInfo{"stairs_settled", "1", Direction::higher, 0.0, 0.0, "settled", 1.0, "%.0f",
+               "staircase: stairs that settled"},
+    MetricInfo{"stair_settling_time_mean_s", "s", Direction::lower, kRel, kOther, "settle ms", 1e3, "%.4g",
+               "staircase: mean settling time of the settled stairs"},
+    MetricInfo{"stair_settling_time_max_s", "s", Direction::lower, kRel, kOther, "settle max ms", 1e3, "%.4g",
+               "staircase: longest settling time"},
+    MetricInfo{"stair_overshoot_max_pct", "%", Direction::lower, kRel, kOther, "overshoot%", 1.0, "%.3g",
+               "staircase: largest overshoot, % of a stair"},
+    MetricInfo{"within_half_stair_fraction", "1", Direction::higher, kRel, kOther, "within half %", 100.0, "%.3g",
+               "staircase: fraction of steps within half a stair of r"},
+    MetricInfo{"scan_rmse_m", "m", Direction::lower, kRel, kMetres, "scan RMS nm", 1e9, "%.4g",
+               "triangle scan: RMS of e over the central 80 % of each whole ramp"},
+    MetricInfo{"scan_max_abs_error_m", "m", Direction::lower, kRel, kMetres, "scan max nm", 1e9, "%.4g",
+               "triangle scan: largest |e| over the central 80 % of each whole ramp"},
+    MetricInfo{"hold_noise_rms_m", "m", Direction::lower, kRel, kMetres, "hold RMS nm", 1e9, "%.4g",
+               "hold: RMS of e (true position) over the hold, after the settle"},
+    MetricInfo{"hold_noise_pp_m", "m", Direction::lower, kRel, kMetres, "hold p-p nm", 1e9, "%.4g",
+               "hold: peak-to-peak of e over the hold, after the settle"},
+    MetricInfo{"bandwidth_hz", "Hz", Direction::higher, kRel, kOther, "bandwidth Hz", 1.0, "%.4g",
+               "stepped sine: -3 dB frequency of the closed loop y/r"},
+    MetricInfo{"peak_gain_db", "dB", Direction::lower, kRel, kOther, "peak gain dB", 1.0, "%.3g",
+               "stepped sine: largest closed-loop gain |y/r|"},
+    MetricInfo{"failure_rate", "1", Direction::lower, 0.0, 0.0, "fail %", 100.0, "%.3g",
+               "Monte Carlo: share of the samples whose status is not ok"},
+};
+
+constexpr std::array<std::string_view, 6> kDirectionNames{"lower", "higher", "abs_lower", "two_sided",
+                                                           "informational", "ignore"};
+
+}  // namespace
+
+std::span<const MetricInfo> metric_table() { return kTable; }
+
+const MetricInfo* find_metric(std::string_view name) {
+  for (const MetricInfo& m : kTable) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+const MetricInfo& metric(std::string_view name) {
+  const MetricInfo* m = find_metric(name);
+  if (!m) throw std::logic_error("metric " + std::string(name) + " is not in metrics/metric_table.cpp");
+  return *m;
+}
+
+std::string_view to_string(Direction d) { return kDirectionNames[static_cast<std::size_t>(d)]; }
+
+bool parse_direction(std::string_view text, Direction& out) {
+  for (std::size_t i = 0; i < kDirectionNames.size(); ++i) {
+    if (kDirectionNames[i] == text) {
+      out = static_cast<Direction>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace ctrlbench::report

@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// The one description of every metric a report can carry: its unit, which way is better, the
+/// tolerance compare allows before a change counts, and how the summary and the HTML tables
+/// show it. The metrics code, the compare policy, the summary and the page all read this
+/// table; a test checks every metric the metrics code writes is in it, so a new metric is
+/// added here first (metrics/metric_table.cpp) or compare refuses it.
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace ctrlbench::report {
+
+/// Which way a metric is better. `two_sided`: any change beyond tolerance is a regression (a
+/// count that must not move); `informational`: listed when it changes, never a regression
+/// (where the largest error fell, judged through the error itself).
+enum class Direction { lower, higher, abs_lower, two_sided, informational, ignore };
+
+struct MetricInfo {
+  std::string_view name;         ///< JSON key; carries its unit
+  std::string_view unit;         ///< SI unit, "1" for a ratio or a count
+  Direction direction;
+  double rel_tol;                ///< compare: |new − base| ≤ max(abs_tol, rel_tol·|base|) is no change
+  double abs_tol;
+  const char* header;            ///< column heading in the summary and HTML tables
+  double scale;                  ///< value × scale is what the tables show (m → nm: 1e9)
+  const char* format;            ///< printf format of the scaled value
+  std::string_view description;  ///< one line for --help and the README
+};
+
+/// Every metric, in the order the README lists them.
+std::span<const MetricInfo> metric_table();
+/// The entry for `name`, or nullptr when the table does not know it.
+const MetricInfo* find_metric(std::string_view name);
+/// The entry for `name`; throws std::logic_error naming it when the table does not know it
+/// (a metric written by the code but not described here is a programming error).
+const MetricInfo& metric(std::string_view name);
+
+std::string_view to_string(Direction d);
+/// "lower", "higher", "abs_lower", "two_sided", "informational", "ignore"; false otherwise.
+bool parse_direction(std::string_view text, Direction& out);
+
+}  // namespace ctrlbench::report

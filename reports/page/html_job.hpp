@@ -1,0 +1,21 @@
+#pragma once
+/// @file
+/// `ctrlbench report` and `run --html`: gathers what the page needs (each run's trace, each
+/// plant's hysteresis loop) and renders it with reports/html_report.
+
+#include <filesystem>
+#include <string>
+
+#include "bench/progress.hpp"
+#include "bench/suite.hpp"
+#include "results/report.hpp"
+
+namespace ctrlbench {
+
+/// Writes `out_dir/index.html`. Traces come from `traces_dir` when given (the run wrote them);
+/// otherwise the report's suite is simulated again, without timing, into a temporary
+/// directory: results are deterministic, so the traces are the report's.
+void render_html(const report::Report& r, const Registries& registries, const std::filesystem::path& out_dir,
+                 const std::string& traces_dir, Progress& progress);
+
+}  // namespace ctrlbench

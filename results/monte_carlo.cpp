@@ -1,0 +1,198 @@
+#include "results/monte_carlo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "results/json_number.hpp"
+#include "metrics/metric_table.hpp"
+#include "results/report.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+nlohmann::json numbers(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const double x : v) a.push_back(number(x));
+  return a;
+}
+
+std::vector<double> numbers(const nlohmann::json& a, std::size_t count, const std::string& key) {
+  if (!a.is_array() || a.size() != count) {
+    throw std::runtime_error("samples." + key + ": expected a list of " + std::to_string(count) + " numbers");
+  }
+  std::vector<double> v;
+  v.reserve(count);
+  for (const auto& x : a) v.push_back(number(x));
+  return v;
+}
+
+nlohmann::json interval(const stats::Interval& i) { return nlohmann::json::array({number(i.lo), number(i.hi)}); }
+stats::Interval interval(const nlohmann::json& j) {
+  if (!j.is_array() || j.size() != 2) throw std::runtime_error("expected [lo, hi]");
+  return {number(j[0]), number(j[1])};
+}
+
+Direction direction_of(const std::string& name) {
+  const MetricInfo* m = find_metric(name);
+  return m ? m->direction : Direction::lower;
+}
+
+void summarize_run(Run& run, stats::Bootstrap& bootstrap) {
+  SampleSet& s = *run.samples;
+  const std::size_t count = s.status.size();
+  std::size_t failed = 0;
+  for (const auto& st : s.status) failed += st != "ok";
+  s.failure_rate = count ? static_cast<double>(failed) / static_cast<double>(count) : 0.0;
+  s.aggregates.clear();
+  run.metrics.clear();
+  for (const auto& [name, values] : s.metrics) {
+    const std::vector<double> ok = ok_values(s, values);
+    const stats::Summary sum = stats::summarize(ok, direction_of(name) != Direction::higher, bootstrap);
+    s.aggregates[name] = sum;
+    run.metrics[name] = sum.mean;
+  }
+  run.metrics["failure_rate"] = s.failure_rate;
+}
+
+void pair_runs(const Run& a, const Run& b, std::vector<PairVerdict>& out, stats::Bootstrap& bootstrap) {
+  const SampleSet &sa = *a.samples, &sb = *b.samples;
+  PairVerdict v{a.id, b.id, {}};
+  for (const auto& [name, va] : sa.metrics) {
+    const auto it = sb.metrics.find(name);
+    const Direction d = direction_of(name);
+    if (it == sb.metrics.end()) continue;
+    if (d != Direction::lower && d != Direction::higher && d != Direction::abs_lower) continue;
+    std::vector<double> xa, xb;
+    for (std::size_t i = 0; i < sa.status.size(); ++i) {
+      const double x = va[i], y = it->second[i];
+      if (sa.status[i] != "ok" || sb.status[i] != "ok" || !std::isfinite(x) || !std::isfinite(y)) continue;
+      xa.push_back(d == Direction::abs_lower ? std::abs(x) : x);
+      xb.push_back(d == Direction::abs_lower ? std::abs(y) : y);
+    }
+    v.metrics[name] = stats::paired(xa, xb, d != Direction::higher, bootstrap);
+  }
+  out.push_back(std::move(v));
+}
+
+}  // namespace
+
+std::string status_of_samples(const std::vector<std::string>& status) {
+  if (status.empty()) return "error";
+  return std::find(status.begin(), status.end(), "ok") != status.end() ? "ok" : status.front();
+}
+
+std::vector<double> ok_values(const SampleSet& s, const std::vector<double>& values) {
+  std::vector<double> ok;
+  for (std::size_t i = 0; i < s.status.size(); ++i) {
+    if (s.status[i] == "ok" && std::isfinite(values[i])) ok.push_back(values[i]);
+  }
+  return ok;
+}
+
+std::string pair_group(const std::string& id) {
+  const auto slash = id.find('/');
+  return slash == std::string::npos ? id : id.substr(slash);
+}
+
+void summarize_samples(Report& r) {
+  stats::Bootstrap bootstrap;
+  for (Run& run : r.runs) {
+    if (run.samples) summarize_run(run, bootstrap);
+  }
+  r.pairs.clear();
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    const Run& a = r.runs[i];
+    if (!a.samples) continue;
+    for (std::size_t j = i + 1; j < r.runs.size(); ++j) {
+      const Run& b = r.runs[j];
+      if (!b.samples || pair_group(a.id) != pair_group(b.id) || a.samples->seed != b.samples->seed ||
+          a.samples->status.size() != b.samples->status.size()) {
+        continue;
+      }
+      pair_runs(a, b, r.pairs, bootstrap);
+    }
+  }
+}
+
+nlohmann::json to_json(const SampleSet& s) {
+  nlohmann::json drawn = nlohmann::json::object(), metrics = nlohmann::json::object(),
+                 aggregates = nlohmann::json::object();
+  for (const auto& [k, v] : s.drawn) drawn[k] = numbers(v);
+  for (const auto& [k, v] : s.metrics) metrics[k] = numbers(v);
+  for (const auto& [k, a] : s.aggregates) {
+    aggregates[k] = {{"n", a.n},           {"mean", number(a.mean)}, {"median", number(a.median)},
+                     {"p5", number(a.p5)}, {"p95", number(a.p95)},   {"worst", number(a.worst)},
+                     {"mean_ci95", interval(a.mean_ci)}, {"median_ci95", interval(a.median_ci)}};
+  }
+  return {{"seed", s.seed},         {"count", s.status.size()}, {"status", s.status},
+          {"drawn", drawn},         {"metrics", metrics},       {"failure_rate", s.failure_rate},
+          {"aggregates", aggregates}};
+}
+
+SampleSet samples_from_json(const nlohmann::json& j) {
+  SampleSet s;
+  s.seed = j.at("seed").get<std::uint64_t>();
+  const auto count = j.at("count").get<std::size_t>();
+  if (count > kMaxSamplesPerRun) {
+    throw std::runtime_error("samples.count: " + std::to_string(count) + ", more than the " +
+                             std::to_string(kMaxSamplesPerRun) + " a run may have");
+  }
+  s.status = j.at("status").get<std::vector<std::string>>();
+  if (s.status.size() != count) throw std::runtime_error("samples.status: expected " + std::to_string(count) + " statuses");
+  for (const auto& [k, v] : j.at("drawn").items()) s.drawn[k] = numbers(v, count, "drawn." + k);
+  for (const auto& [k, v] : j.at("metrics").items()) s.metrics[k] = numbers(v, count, "metrics." + k);
+  s.failure_rate = number(j.at("failure_rate"));
+  for (const auto& [k, a] : j.at("aggregates").items()) {
+    stats::Summary sum;
+    sum.n = a.at("n").get<std::size_t>();
+    sum.mean = number(a.at("mean"));
+    sum.median = number(a.at("median"));
+    sum.p5 = number(a.at("p5"));
+    sum.p95 = number(a.at("p95"));
+    sum.worst = number(a.at("worst"));
+    sum.mean_ci = interval(a.at("mean_ci95"));
+    sum.median_ci = interval(a.at("median_ci95"));
+    s.aggregates[k] = sum;
+  }
+  return s;
+}
+
+nlohmann::json to_json(const PairVerdict& p) {
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& [k, m] : p.metrics) {
+    const double n = static_cast<double>(m.n);
+    metrics[k] = {{"n", m.n},
+                  {"mean_diff", number(m.mean_diff)},
+                  {"ci95", interval(m.ci)},
+                  {"excludes_zero", m.excludes_zero()},
+                  {"a_wins", m.a_wins},
+                  {"b_wins", m.b_wins},
+                  {"ties", m.ties},
+                  {"a_win_rate", number(m.n ? static_cast<double>(m.a_wins) / n : kNaN)}};
+  }
+  return {{"a", p.a}, {"b", p.b}, {"metrics", metrics}};
+}
+
+PairVerdict pair_from_json(const nlohmann::json& j) {
+  PairVerdict p;
+  p.a = j.at("a").get<std::string>();
+  p.b = j.at("b").get<std::string>();
+  for (const auto& [k, m] : j.at("metrics").items()) {
+    stats::Paired v;
+    v.n = m.at("n").get<std::size_t>();
+    v.mean_diff = number(m.at("mean_diff"));
+    v.ci = interval(m.at("ci95"));
+    v.a_wins = m.at("a_wins").get<std::size_t>();
+    v.b_wins = m.at("b_wins").get<std::size_t>();
+    v.ties = m.at("ties").get<std::size_t>();
+    if (v.a_wins + v.b_wins + v.ties != v.n) throw std::runtime_error("pairs: " + k + ": wins and ties do not add up to n");
+    p.metrics[k] = v;
+  }
+  return p;
+}
+
+}  // namespace ctrlbench::report

@@ -1,0 +1,311 @@
+#include "results/report.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "core/atomic_file.hpp"
+#include "core/json_file.hpp"
+#include "core/text_checks.hpp"
+#include "results/json_number.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+// {"first_edge_ns", "bins_per_decade", "counts"}: the layout is fixed (core/step_histogram.hpp),
+// and a report with another one is refused rather than drawn wrong.
+nlohmann::json histogram_json(const StepHistogram& h) {
+  if (h.total() == 0) return nullptr;
+  return {{"first_edge_ns", StepHistogram::kFirstEdgeNs},
+          {"bins_per_decade", StepHistogram::kBinsPerDecade},
+          {"counts", h.counts()}};
+}
+
+StepHistogram histogram_from_json(const nlohmann::json& j) {
+  if (j.at("first_edge_ns").get<double>() != StepHistogram::kFirstEdgeNs ||
+      j.at("bins_per_decade").get<int>() != StepHistogram::kBinsPerDecade) {
+    throw std::runtime_error("timing.histogram: bins other than 10 a decade from 1 ns");
+  }
+  const nlohmann::json& counts = j.at("counts");
+  if (!counts.is_array() || counts.size() != StepHistogram::kBins) {
+    throw std::runtime_error("timing.histogram.counts: expected " + std::to_string(StepHistogram::kBins) + " counts");
+  }
+  StepHistogram h;
+  for (std::size_t i = 0; i < StepHistogram::kBins; ++i) h.counts()[i] = counts[i].get<std::uint64_t>();
+  return h;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const Timing& t) {
+  return {{"samples", t.samples},     {"min_ns", t.min_ns},         {"p50_ns", t.p50_ns},
+          {"p90_ns", t.p90_ns},       {"p99_ns", t.p99_ns},         {"p999_ns", t.p999_ns},
+          {"max_ns", t.max_ns},       {"mean_ns", t.mean_ns},       {"batch_mean_ns", t.batch_mean_ns},
+          {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
+          {"clock_overhead_ns", t.clock_overhead_ns}, {"clock_resolution_ns", t.clock_resolution_ns},
+          {"repetitions", t.repetitions}, {"p999_ns_worst_repetition", t.p999_ns_worst_repetition},
+          {"sketch_ns", t.sketch_ns}, {"host", t.host}, {"histogram", histogram_json(t.histogram)},
+          {"instructions_per_step", t.instructions_per_step},
+          {"loop_instructions_per_step", t.loop_instructions_per_step}};
+}
+
+Timing timing_from_json(const nlohmann::json& j) {
+  Timing t;
+  t.samples = j.at("samples").get<std::size_t>();
+  t.min_ns = number(j.at("min_ns"));
+  t.p50_ns = number(j.at("p50_ns"));
+  t.p90_ns = number(j.at("p90_ns"));
+  t.p99_ns = number(j.at("p99_ns"));
+  t.p999_ns = number(j.at("p999_ns"));
+  t.max_ns = number(j.at("max_ns"));
+  t.mean_ns = number(j.at("mean_ns"));
+  t.batch_mean_ns = number(j.at("batch_mean_ns"));
+  t.budget_ns = number(j.at("budget_ns"));
+  t.meets_budget = j.at("meets_budget").get<bool>();
+  t.max_rate_hz = number(j.at("max_rate_hz"));
+  t.clock_overhead_ns = number(j.value("clock_overhead_ns", nlohmann::json(0.0)));
+  t.clock_resolution_ns = number(j.value("clock_resolution_ns", nlohmann::json(0.0)));
+  t.repetitions = j.value("repetitions", std::size_t{0});
+  t.p999_ns_worst_repetition = number(j.value("p999_ns_worst_repetition", nlohmann::json(0.0)));
+  t.sketch_ns = j.value("sketch_ns", std::vector<double>{});
+  t.host = j.value("host", std::string());
+  if (j.contains("histogram") && !j.at("histogram").is_null()) t.histogram = histogram_from_json(j.at("histogram"));
+  t.instructions_per_step = j.value("instructions_per_step", 0.0);  // 0 in reports that predate it
+  t.loop_instructions_per_step = j.value("loop_instructions_per_step", 0.0);
+  return t;
+}
+
+nlohmann::json to_json(const Run& run) {
+  nlohmann::json metrics = nlohmann::json::object();
+  for (const auto& [k, v] : run.metrics) metrics[k] = number(v);
+  nlohmann::json j = {{"id", run.id},
+                      {"controller", run.controller},
+                      {"plant", run.plant},
+                      {"reference", run.reference},
+                      {"params", run.params},
+                      {"seed", run.seed},
+                      {"dt_s", run.dt_s},
+                      {"status", run.status},
+                      {"integrator", run.integrator},
+                      {"metrics", metrics},
+                      {"sim", {{"steps", run.steps}, {"wall_s", run.wall_s}}}};
+  if (!run.error.empty()) j["error"] = run.error;
+  if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
+  if (!run.cause.empty()) j["cause"] = run.cause;
+  if (run.timing) j["timing"] = to_json(*run.timing);
+  if (run.samples) j["samples"] = to_json(*run.samples);
+  if (!run.frequency_response.empty()) {
+    nlohmann::json f_hz = nlohmann::json::array(), gain = nlohmann::json::array(), phase = nlohmann::json::array();
+    for (const FrequencyPoint& p : run.frequency_response) {
+      f_hz.push_back(number(p.f_hz));
+      gain.push_back(number(p.gain));
+      phase.push_back(number(p.phase_rad));
+    }
+    j["frequency_response"] = {{"f_hz", f_hz}, {"gain", gain}, {"phase_rad", phase}};
+  }
+  return j;
+}
+
+Run run_from_json(const nlohmann::json& rj) {
+  Run run;
+  run.id = rj.at("id").get<std::string>();
+  run.controller = rj.at("controller").get<std::string>();
+  run.plant = rj.at("plant").get<std::string>();
+  run.reference = rj.at("reference").get<std::string>();
+  run.params = rj.at("params");
+  run.seed = rj.at("seed").get<std::uint64_t>();
+  run.dt_s = rj.at("dt_s").get<double>();
+  run.status = rj.at("status").get<std::string>();
+  run.error = rj.value("error", std::string());
+  run.integrator = rj.value("integrator", std::string());
+  for (const auto& [k, v] : rj.at("metrics").items()) run.metrics[k] = number(v);
+  if (rj.contains("timing")) run.timing = timing_from_json(rj.at("timing"));
+  if (rj.contains("frequency_response")) {
+    const nlohmann::json& fr = rj.at("frequency_response");
+    const nlohmann::json &f = fr.at("f_hz"), &gain = fr.at("gain"), &phase = fr.at("phase_rad");
+    if (!f.is_array() || !gain.is_array() || !phase.is_array() || gain.size() != f.size() ||
+        phase.size() != f.size()) {
+      throw std::runtime_error("frequency_response: f_hz, gain and phase_rad are not lists of one length");
+    }
+    for (std::size_t i = 0; i < f.size(); ++i) run.frequency_response.push_back({number(f[i]), number(gain[i]), number(phase[i])});
+  }
+  run.steps = rj.at("sim").at("steps").get<long long>();
+  run.wall_s = rj.at("sim").at("wall_s").get<double>();
+  run.diverged_at_s = rj.value("diverged_at_s", 0.0);
+  run.cause = rj.value("cause", std::string());
+  if (rj.contains("samples")) run.samples = samples_from_json(rj.at("samples"));
+  return run;
+}
+
+nlohmann::json to_json(const Report& r) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const Run& run : r.runs) runs.push_back(to_json(run));
+  nlohmann::json j = {{"schema", kSchema}, {"schema_version", kSchemaVersion}, {"context", r.context},
+                      {"suite", r.suite},  {"runs", runs}};
+  if (!r.shard.is_null()) j["shard"] = r.shard;
+  if (!r.pairs.empty()) {
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const PairVerdict& p : r.pairs) pairs.push_back(to_json(p));
+    j["pairs"] = pairs;
+  }
+  return j;
+}
+
+Report from_json(const nlohmann::json& j, const std::string& source) {
+  const bool ours = j.is_object() && j.contains("schema") && j.at("schema").is_string() && j.at("schema") == kSchema;
+  if (!ours) {
+    throw std::runtime_error(source + ": not a ctrlbench report (expected \"schema\": \"" + kSchema + "\")");
+  }
+  const auto version = j.find("schema_version");
+  const bool known = version != j.end() && version->is_number_integer() &&
+                     std::find(kKnownSchemaVersions.begin(), kKnownSchemaVersions.end(), version->get<long long>()) !=
+                         kKnownSchemaVersions.end();
+  if (!known) {
+    std::string versions;
+    for (int v : kKnownSchemaVersions) versions += (versions.empty() ? "" : ", ") + std::to_string(v);
+    throw std::runtime_error(source + ": schema_version " + (version == j.end() ? "missing" : version->dump()) +
+                             "; this ctrlbench reads the integer versions " + versions);
+  }
+  if (!j.contains("runs") || !j.at("runs").is_array()) {
+    throw std::runtime_error(source + ": runs: expected a list of runs");
+  }
+  for (const char* key : {"context", "suite"}) {  // read by compare, the page and reproduce
+    if (!j.contains(key) || !j.at(key).is_object()) throw std::runtime_error(source + ": " + key + ": expected an object");
+  }
+  try {
+    Report r;
+    r.context = j.at("context");
+    r.suite = j.at("suite");
+    std::set<std::string> ids;
+    for (const auto& rj : j.at("runs")) {
+      try {
+        r.runs.push_back(run_from_json(rj));
+      } catch (const std::runtime_error& e) {  // a value of the right type that is wrong
+        throw std::runtime_error(source + ": runs[" + std::to_string(r.runs.size()) + "]." + e.what());
+      }
+      // An id is drawn, printed and made a file name: printable text only (core/text_checks.hpp).
+      check_text(r.runs.back().id, source + ": runs[" + std::to_string(r.runs.size() - 1) + "].id", 4 * kMaxNameBytes + 32);
+      if (!ids.insert(r.runs.back().id).second) {
+        throw std::runtime_error(source + ": runs: two runs have the id " + r.runs.back().id);
+      }
+    }
+    r.shard = j.value("shard", nlohmann::json());
+    if (j.contains("pairs")) {
+      const nlohmann::json& pairs = j.at("pairs");
+      if (!pairs.is_array()) throw std::runtime_error(source + ": pairs: expected a list");
+      for (const auto& p : pairs) {
+        try {
+          r.pairs.push_back(pair_from_json(p));
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(source + ": pairs[" + std::to_string(r.pairs.size()) + "]: " + e.what());
+        }
+        for (const std::string* id : {&r.pairs.back().a, &r.pairs.back().b}) {
+          if (!ids.count(*id)) throw std::runtime_error(source + ": pairs[" + std::to_string(r.pairs.size() - 1) + "]: no run " + *id);
+        }
+      }
+    }
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(source + ": malformed report: " + e.what());
+  }
+}
+
+std::vector<std::string> id_parts(const std::string& id) {
+  std::vector<std::string> parts(1);
+  for (char ch : id) {
+    if (ch == '/') {
+      parts.emplace_back();
+    } else {
+      parts.back() += ch;
+    }
+  }
+  return parts;
+}
+
+std::string reference_label(const Run& run) {
+  const auto p = id_parts(run.id);
+  return p.size() >= 3 ? p[2] : run.reference;
+}
+
+std::string row_label(const Run& run) {
+  const auto p = id_parts(run.id);
+  if (p.size() < 3) return run.id;
+  return p[0] + "/" + p[1] + (p.size() > 3 ? "/" + p[3] : "");
+}
+
+std::string format_metric(const Run& run, std::string_view key, const char* missing) {
+  const MetricInfo& info = metric(key);
+  const auto it = run.metrics.find(std::string(key));
+  if (it == run.metrics.end() || !std::isfinite(it->second)) return missing;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, info.format, it->second * info.scale);
+  std::string out = buf;
+  // A Monte Carlo run's metric is a mean: shown with the half-width of its 95 % interval.
+  if (run.samples) {
+    const auto agg = run.samples->aggregates.find(std::string(key));
+    if (agg != run.samples->aggregates.end() && std::isfinite(agg->second.mean_ci.lo) && std::isfinite(agg->second.mean_ci.hi)) {
+      std::snprintf(buf, sizeof buf, info.format, 0.5 * (agg->second.mean_ci.hi - agg->second.mean_ci.lo) * info.scale);
+      out += " ±";
+      out += buf;
+    }
+  }
+  return out;
+}
+
+std::string file_stem(const std::string& id) {
+  constexpr std::size_t kMaxStemBytes = 160;  // with a suffix and extension, under NAME_MAX (255)
+  std::string out;
+  bool folded = false;
+  for (char ch : id) {
+    if (ch == '/') {
+      out += "__";
+    } else if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.') {
+      out += ch;
+    } else {
+      out += '_';
+      folded = true;
+    }
+  }
+  // "__" stands for '/': an underscore beside another or beside a '/' makes it ambiguous
+  // ("a_/b" and "a/_b" both give "a___b").
+  folded = folded || id.find("__") != std::string::npos || id.find("_/") != std::string::npos ||
+           id.find("/_") != std::string::npos;
+  if (!out.empty() && out[0] == '.') {  // no hidden file, no name "." or ".."
+    out[0] = '_';
+    folded = true;
+  }
+  if (out.size() > kMaxStemBytes) {
+    out.resize(kMaxStemBytes);
+    folded = true;
+  }
+  if (folded) {
+    // FNV-1a (64 bit) of the id itself: distinct ids keep distinct names. '~' is never in an
+    // unfolded name, so a folded one cannot take an unfolded one's place.
+    std::uint64_t h = 14695981039346656037ull;
+    for (const unsigned char ch : id) h = (h ^ ch) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    out += '~';
+    out.append(hex, 12);
+  }
+  return out;
+}
+
+void write_atomically(const Report& r, const std::filesystem::path& path) {
+  write_file_atomically(path, to_json(r).dump(2) + "\n");
+}
+
+Report read_report(const std::filesystem::path& path) {
+  return from_json(read_json_file(path, kReportJsonLimits), path.string());
+}
+
+}  // namespace ctrlbench::report

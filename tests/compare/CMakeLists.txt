@@ -1,0 +1,2 @@
+ctrlbench_test(compare_tests compare_test.cpp compare_monte_carlo_test.cpp gate_test.cpp instructions_gate_test.cpp)
+target_compile_definitions(compare_tests PRIVATE CTRLBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,218 @@
+// The CI gate: what alarms and what does not.
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "../common/ok_run.hpp"
+#include "compare/compare.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+using ::testing::HasSubstr;
+
+// Per-step times like this machine's: log-normal around `median_ns`, read by a clock with a
+// 20 ns step, summarised as the report does (200 evenly spaced quantiles of 20 000 samples).
+std::vector<double> sketch(double median_ns, std::uint64_t seed, double resolution_ns = 20.0) {
+  std::mt19937_64 rng(seed);
+  std::lognormal_distribution<double> d(std::log(median_ns), 0.25);
+  std::uniform_real_distribution<double> phase(0.0, 1.0);
+  std::vector<double> v(20000);
+  for (double& x : v) x = resolution_ns > 0 ? resolution_ns * std::floor(d(rng) / resolution_ns + phase(rng)) : d(rng);
+  std::sort(v.begin(), v.end());
+  std::vector<double> s;
+  for (int i = 0; i < 200; ++i) s.push_back(v[static_cast<std::size_t>((i + 0.5) / 200 * v.size())]);
+  return s;
+}
+
+Run run(const std::string& controller, double rmse, std::vector<double> timing_sketch = {}) {
+  Run r = testing::ok_run(controller);
+  r.metrics = {{"rmse_m", rmse}, {"settling_time_s", 1.8e-4}, {"within_half_stair_fraction", 0.9}};
+  if (!timing_sketch.empty()) {
+    r.timing = Timing{};
+    r.timing->sketch_ns = std::move(timing_sketch);
+  }
+  return r;
+}
+
+Report report(std::vector<Run> runs) {
+  Report r;
+  r.runs = std::move(runs);
+  return r;
+}
+
+Comparison judge(const Report& a, const Report& b, Scope scope = Scope::all) {
+  return compare(a, b, Policy::builtin(), scope, false);
+}
+
+TEST(Compare, IdenticalReportsPass) {
+  const Report a = report({run("pid", 6.3e-8, sketch(50, 1)), run("tsm_smdo", 5e-8, sketch(60, 2))});
+  const Comparison c = judge(a, a);
+  EXPECT_TRUE(c.changes.empty());
+  EXPECT_FALSE(c.regressed());
+}
+
+TEST(Compare, FiftyPercentMoreRmseRegressesAndIsNamed) {
+  const Report a = report({run("pid", 6.3e-8), run("tsm_smdo", 5e-8)});
+  const Report b = report({run("pid", 6.3e-8 * 1.5), run("tsm_smdo", 5e-8)});
+  const Comparison c = judge(a, b);
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes[0].metric, "rmse_m");
+  EXPECT_EQ(c.changes[0].id, "pid/li2014/step_1um");
+  EXPECT_NEAR(c.changes[0].ratio, 1.5, 1e-12);
+  EXPECT_TRUE(c.regressed());
+  const Comparison better = judge(b, a);
+  EXPECT_EQ(better.changes[0].verdict, "improved");
+  EXPECT_FALSE(better.regressed());
+}
+
+TEST(Compare, TinyAccuracyChangeWithinToleranceIsNoChange) {
+  const Comparison c = judge(report({run("pid", 6.3e-8)}), report({run("pid", 6.3e-8 * (1 + 1e-9))}));
+  EXPECT_TRUE(c.changes.empty());
+}
+
+TEST(Compare, NewAndMissingRunsAreListed) {
+  const Comparison c = judge(report({run("pid", 1e-8), run("bl_smc", 1e-8)}), report({run("pid", 1e-8), run("tsm", 1e-8)}));
+  EXPECT_EQ(c.missing, std::vector<std::string>{"bl_smc/li2014/step_1um"});
+  EXPECT_EQ(c.added, std::vector<std::string>{"tsm/li2014/step_1um"});
+}
+
+TEST(Compare, ARetunedControllerIsTheSameRunWithItsParameterChangesListed) {
+  report::Run before = run("pid", 1e-8);
+  before.params["controller"] = {{"kp", 1.0}, {"ki", 5.0}};
+  report::Run after = run("pid", 1.5e-8);
+  after.params["controller"] = {{"kp", 2.0}, {"ki", 5.0}, {"kd", 0.5}};
+  const Comparison c = judge(report({before}), report({after}));
+  EXPECT_TRUE(c.missing.empty());
+  EXPECT_TRUE(c.added.empty());
+  EXPECT_EQ(c.matched, 1u);
+  ASSERT_EQ(c.param_changes.size(), 2u);
+  EXPECT_EQ(c.param_changes[0].param, "controller.kp");
+  EXPECT_EQ(c.param_changes[0].base, "1.0");
+  EXPECT_EQ(c.param_changes[0].next, "2.0");
+  EXPECT_EQ(c.param_changes[1].param, "controller.kd");
+  EXPECT_EQ(c.param_changes[1].base, "-");
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes[0].verdict, "regressed");  // a worse tuning is judged like any other change
+  std::ostringstream text;
+  write_text(text, c, false);
+  EXPECT_THAT(text.str(), HasSubstr("controller.kp"));
+  EXPECT_THAT(text.str(), HasSubstr("1.0 -> 2.0"));
+}
+
+TEST(Compare, AControllerSwappedUnderOneLabelIsAParameterChangeToo) {
+  report::Run swapped = run("tsm", 1e-8);
+  swapped.id = "pid/li2014/step_1um";
+  const Comparison c = judge(report({run("pid", 1e-8)}), report({swapped}));
+  ASSERT_EQ(c.param_changes.size(), 1u);
+  EXPECT_EQ(c.param_changes[0].param, "controller");
+  EXPECT_EQ(c.param_changes[0].next, "tsm");
+}
+
+TEST(Compare, NoMatchedRunFailsTheGate) {
+  const Comparison c = judge(report({run("pid", 1e-8)}), report({run("tsm", 1e-8)}));
+  EXPECT_EQ(c.matched, 0u);
+  EXPECT_TRUE(c.regressed());
+  EXPECT_THAT(c.problems, ::testing::Contains(HasSubstr("no run of the new report has the id")));
+}
+
+TEST(Compare, AStepThatStopsSettlingOrARunThatDivergesRegresses) {
+  report::Run nan = run("pid", 1e-8);
+  nan.metrics["settling_time_s"] = std::nan("");
+  EXPECT_TRUE(judge(report({run("pid", 1e-8)}), report({nan})).regressed());
+  report::Run diverged = run("pid", 1e-8);
+  diverged.status = "diverged";
+  const Comparison c = judge(report({run("pid", 1e-8)}), report({diverged}));
+  EXPECT_TRUE(c.regressed());
+  EXPECT_THAT(c.changes[0].metric, HasSubstr("ok -> diverged"));
+}
+
+TEST(Compare, HigherIsBetterWhereThePolicySaysSo) {
+  report::Run worse = run("pid", 1e-8);
+  worse.metrics["within_half_stair_fraction"] = 0.8;
+  EXPECT_TRUE(judge(report({run("pid", 1e-8)}), report({worse})).regressed());
+}
+
+TEST(Compare, TimingFromTheSameDistributionDoesNotAlarm) {
+  int alarms = 0;
+  for (std::uint64_t seed = 0; seed < 50; ++seed) {
+    const Comparison c = judge(report({run("pid", 1e-8, sketch(50, 100 + seed))}),
+                               report({run("pid", 1e-8, sketch(50, 200 + seed))}), Scope::timing);
+    alarms += c.regressed();
+  }
+  EXPECT_EQ(alarms, 0);
+}
+
+TEST(Compare, ThirtyPercentSlowerIsFlagged) {
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const Comparison c = judge(report({run("pid", 1e-8, sketch(50, 300 + seed))}),
+                               report({run("pid", 1e-8, sketch(65, 400 + seed))}), Scope::timing);
+    ASSERT_TRUE(c.regressed()) << "seed " << seed;
+    EXPECT_LT(c.changes[0].p_value, 1e-3);
+    EXPECT_NEAR(c.changes[0].ratio, 1.3, 0.06);
+  }
+}
+
+TEST(Compare, NormalisationDividesOutTheMachine) {
+  // The new machine is 30 % slower at everything: raw timing regresses, normalised not.
+  Report a = report({run("pid", 1e-8, sketch(50, 7))});
+  Report b = report({run("pid", 1e-8, sketch(65, 8))});
+  a.context = {{"calibration_kernel_ns", 1000.0}};
+  b.context = {{"calibration_kernel_ns", 1300.0}};
+  EXPECT_TRUE(compare(a, b, Policy::builtin(), Scope::timing, false).regressed());
+  const Comparison normalised = compare(a, b, Policy::builtin(), Scope::timing, true);
+  EXPECT_FALSE(normalised.regressed());
+}
+
+TEST(Compare, TimingOfTwoHostsIsNotJudgedRawAndSaysSo) {
+  // 30 % slower, but measured on another machine (a shard run elsewhere): no verdict on raw
+  // times, a warning naming the run and both hosts; --normalize still judges.
+  Report a = report({run("pid", 1e-8, sketch(50, 7))});
+  Report b = report({run("pid", 1e-8, sketch(65, 8))});
+  a.runs[0].timing->host = "node1";
+  b.runs[0].timing->host = "node2";
+  a.context = {{"calibration_kernel_ns", 1000.0}};
+  b.context = {{"calibration_kernel_ns", 1000.0}};
+  const Comparison raw = compare(a, b, Policy::builtin(), Scope::timing, false);
+  EXPECT_FALSE(raw.regressed());
+  ASSERT_EQ(raw.timed_on_other_hosts.size(), 1u);
+  EXPECT_EQ(raw.timed_on_other_hosts[0], "pid/li2014/step_1um: node1 -> node2");
+  std::ostringstream text;
+  write_text(text, raw, false);
+  EXPECT_THAT(text.str(), HasSubstr("WARNING: 1 run(s) timed on different hosts"));
+  EXPECT_TRUE(compare(a, b, Policy::builtin(), Scope::timing, true).regressed());
+  // The run's own host counts, the report's context only where a run has none.
+  b.runs[0].timing->host = "";
+  b.context["host"] = "node1";
+  EXPECT_TRUE(compare(a, b, Policy::builtin(), Scope::timing, false).regressed());
+}
+
+TEST(Compare, MannWhitneyOnKnownSamples) {
+  EXPECT_NEAR(mann_whitney_p({1, 2, 3, 4, 5}, {1, 2, 3, 4, 5}), 1.0, 1e-12);
+  std::vector<double> lo, hi;
+  for (int i = 0; i < 100; ++i) {
+    lo.push_back(i);
+    hi.push_back(1000 + i);
+  }
+  EXPECT_LT(mann_whitney_p(lo, hi), 1e-30);
+  EXPECT_EQ(mann_whitney_p({5, 5, 5}, {5, 5, 5}), 1.0);  // all tied
+}
+
+TEST(Compare, PolicyFilesAreValidated) {
+  EXPECT_THROW(Policy::parse(nlohmann::json::parse(R"({"rulez": []})"), "p.json"), std::invalid_argument);
+  try {
+    Policy::parse(nlohmann::json::parse(R"({"rules": [{"metric": "rmse_m", "direction": "down"}]})"), "p.json");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("p.json: rules[0].direction: expected lower, higher, abs_lower, two_sided, informational or ignore"));
+  }
+  const Policy p = Policy::parse(nlohmann::json::parse(R"({"rules": [{"metric": "rmse_m", "rel_tol": 0.6}]})"), "p.json");
+  EXPECT_TRUE(judge(report({run("pid", 1e-8)}), report({run("pid", 1.5e-8)})).regressed());
+  EXPECT_FALSE(compare(report({run("pid", 1e-8)}), report({run("pid", 1.5e-8)}), p, Scope::all, false).regressed());
+}
+
+}  // namespace
+}  // namespace ctrlbench::report

@@ -1,0 +1,153 @@
+// The statistics of Monte Carlo verdicts: quantiles by their definition, bootstrap intervals
+// that are reproducible and behave as intervals, and the samples' JSON round trip.
+#include <cmath>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "results/report.hpp"
+
+namespace ctrlbench {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(Quantile, InterpolatesBetweenOrderStatisticsAsRsDefault) {
+  const std::vector<double> v{1, 2, 3, 4};
+  EXPECT_DOUBLE_EQ(stats::quantile_sorted(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(stats::quantile_sorted(v, 0.05), 1.15);  // R: quantile(1:4, 0.05) = 1.15
+  EXPECT_DOUBLE_EQ(stats::quantile_sorted(v, 0.95), 3.85);
+  EXPECT_DOUBLE_EQ(stats::quantile_sorted(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(stats::quantile_sorted(v, 1.0), 4.0);
+  EXPECT_TRUE(std::isnan(stats::quantile_sorted(std::vector<double>{}, 0.5)));
+}
+
+TEST(Bootstrap, IsReproducibleAndItsIntervalsHoldTheEstimate) {
+  std::vector<double> v;
+  for (int i = 0; i < 40; ++i) v.push_back(std::sin(i * 1.7) + 0.01 * i);
+  stats::Bootstrap a, b;
+  const stats::Summary s = stats::summarize(v, true, a);
+  const stats::Summary t = stats::summarize(v, true, b);
+  EXPECT_EQ(s.mean_ci.lo, t.mean_ci.lo);  // bit for bit: the seed is fixed
+  EXPECT_EQ(s.median_ci.hi, t.median_ci.hi);
+  EXPECT_LT(s.mean_ci.lo, s.mean);
+  EXPECT_GT(s.mean_ci.hi, s.mean);
+  EXPECT_LE(s.median_ci.lo, s.median);
+  EXPECT_GE(s.median_ci.hi, s.median);
+  // The interval of the mean is about ±1.96 standard errors wide.
+  double var = 0;
+  for (double x : v) var += (x - s.mean) * (x - s.mean) / (v.size() - 1);
+  const double se = std::sqrt(var / v.size());
+  EXPECT_NEAR(s.mean_ci.hi - s.mean_ci.lo, 2 * 1.96 * se, 0.15 * 2 * 1.96 * se);
+  EXPECT_EQ(s.worst, *std::max_element(v.begin(), v.end()));
+  EXPECT_EQ(stats::summarize(v, false, a).worst, *std::min_element(v.begin(), v.end()));
+  // Equal values: every resample is the same, the interval is that value.
+  const std::vector<double> same(10, 3.0);
+  const stats::Summary c = stats::summarize(same, true, a);
+  EXPECT_EQ(c.mean_ci.lo, 3.0);
+  EXPECT_EQ(c.median_ci.hi, 3.0);
+}
+
+TEST(Paired, CountsWinsByTheMetricsDirection) {
+  stats::Bootstrap boot;
+  const std::vector<double> a{1, 2, 3, 4}, b{2, 2, 1, 5};
+  const stats::Paired lower = stats::paired(a, b, true, boot);
+  EXPECT_EQ(lower.a_wins, 2u);
+  EXPECT_EQ(lower.b_wins, 1u);
+  EXPECT_EQ(lower.ties, 1u);
+  EXPECT_DOUBLE_EQ(lower.mean_diff, 0.0);
+  EXPECT_FALSE(lower.excludes_zero());
+  const stats::Paired higher = stats::paired(a, b, false, boot);
+  EXPECT_EQ(higher.a_wins, 1u);
+  EXPECT_EQ(higher.b_wins, 2u);
+}
+
+report::Report with_samples() {
+  report::Report r;
+  r.context = {{"host", "h"}};
+  r.suite = nlohmann::json::object();
+  for (const char* c : {"a", "b"}) {
+    report::Run run;
+    run.id = std::string(c) + "/linear2/step";
+    run.controller = "pid";
+    run.plant = "linear2";
+    run.reference = "step";
+    run.params = nlohmann::json::object();
+    run.status = "ok";
+    report::SampleSet s;
+    s.seed = 7;
+    s.status = {"ok", "ok", "diverged"};
+    s.drawn["k"] = {1.0, 1.1, 0.9};
+    s.metrics["rmse_m"] = {c[0] == 'a' ? 1e-9 : 2e-9, 3e-9, std::nan("")};
+    run.samples = s;
+    r.runs.push_back(run);
+  }
+  report::summarize_samples(r);
+  return r;
+}
+
+TEST(MonteCarloReport, AggregatesAndPairsRoundTripAndAreRecomputedAlike) {
+  const report::Report r = with_samples();
+  const auto& s = *r.runs[0].samples;
+  EXPECT_DOUBLE_EQ(s.failure_rate, 1.0 / 3);
+  EXPECT_EQ(s.aggregates.at("rmse_m").n, 2u);  // the diverged sample is a failure, not a value
+  EXPECT_DOUBLE_EQ(r.runs[0].metrics.at("rmse_m"), 2e-9);
+  EXPECT_DOUBLE_EQ(r.runs[0].metrics.at("failure_rate"), 1.0 / 3);
+  ASSERT_EQ(r.pairs.size(), 1u);
+  EXPECT_EQ(r.pairs[0].metrics.at("rmse_m").a_wins, 1u);
+  EXPECT_EQ(r.pairs[0].metrics.at("rmse_m").ties, 1u);
+  const nlohmann::json j = report::to_json(r);
+  const report::Report back = report::from_json(j, "mc.json");
+  EXPECT_EQ(report::to_json(back), j);
+  report::Report again = back;
+  report::summarize_samples(again);  // what a merge does: the same bits from the samples alone
+  EXPECT_EQ(report::to_json(again), j);
+}
+
+TEST(MonteCarloReport, TablesShowTheMeanWithTheHalfWidthOfItsInterval) {
+  const report::Report r = with_samples();
+  const auto& agg = r.runs[0].samples->aggregates.at("rmse_m");
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "%.4g ±%.4g", agg.mean * 1e9, 0.5 * (agg.mean_ci.hi - agg.mean_ci.lo) * 1e9);
+  EXPECT_EQ(report::format_metric(r.runs[0], "rmse_m"), expected);
+  EXPECT_EQ(report::format_metric(r.runs[0], "failure_rate"), "33.3");
+}
+
+TEST(MonteCarloReport, AReaderRefusesSamplesOfTheWrongLengthOrPairsOfUnknownRuns) {
+  nlohmann::json j = report::to_json(with_samples());
+  j["runs"][0]["samples"]["metrics"]["rmse_m"].push_back(1.0);
+  try {
+    report::from_json(j, "mc.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("samples.metrics.rmse_m: expected a list of 3 numbers"));
+  }
+  j = report::to_json(with_samples());
+  j["pairs"][0]["b"] = "c/linear2/step";
+  EXPECT_THROW(report::from_json(j, "mc.json"), std::runtime_error);
+}
+
+// A stranger's report cannot make the bootstrap of a merge or a compare allocate without
+// bound: one sample past the bound is refused before any array is read; the bound itself is
+// read (and every suite's samples are bounded by it).
+TEST(MonteCarloReport, AReaderRefusesMoreSamplesThanARunMayHave) {
+  constexpr std::size_t n = report::kMaxSamplesPerRun;
+  nlohmann::json j = report::to_json(with_samples());
+  nlohmann::json& s = j["runs"][0]["samples"];
+  s["count"] = n;
+  s["status"] = std::vector<std::string>(n, "ok");
+  s["drawn"]["k"] = std::vector<double>(n, 1.0);
+  s["metrics"]["rmse_m"] = std::vector<double>(n, 1e-9);
+  EXPECT_EQ(report::from_json(j, "mc.json").runs[0].samples->status.size(), n);
+  s["count"] = n + 1;
+  s["status"].push_back("ok");
+  try {
+    report::from_json(j, "mc.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("samples.count: 10001, more than the 10000 a run may have"));
+  }
+}
+
+}  // namespace
+}  // namespace ctrlbench
