@@ -12,7 +12,7 @@ endforeach()
 configure_file(builtin_suites_data.hpp.in ${PROJECT_BINARY_DIR}/generated/bench/builtin_suites_data.hpp @ONLY)
 
 # Suites, case assembly, the runner, Monte Carlo draws, shards and their merge, instruction counts.
-ctrlbench_layer_library(bench builtin_suites.cpp builtins.cpp child_process.cpp cost/cost.cpp
+ctrlbench_layer_library(bench builtin_suites.cpp builtins.cpp case.cpp child_process.cpp cost/cost.cpp
   montecarlo/uncertainty.cpp preflight.cpp progress.cpp run_estimate.cpp runner.cpp shard/merge.cpp
   shard/shard.cpp suite.cpp)
 target_link_libraries(ctrlbench_bench PUBLIC ctrlbench_controllers ctrlbench_core

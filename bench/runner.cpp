@@ -12,14 +12,15 @@
 #include <sstream>
 #include <thread>
 
+#include "bench/case.hpp"
 #include "bench/child_process.hpp"
 #include "bench/montecarlo/uncertainty.hpp"
-#include "sim/simulate.hpp"
 #include "core/atomic_file.hpp"
 #include "core/exception_text.hpp"
 #include "core/json_file.hpp"
 #include "core/worker_pool.hpp"
 #include "results/context.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -34,11 +35,6 @@ struct CaseOutput {
   std::vector<Sample> inputs;
   NominalModel model;
 };
-
-template <class R>
-nlohmann::json resolved(const R& registry, const std::string& name, const nlohmann::json& params) {
-  return validate_params(registry.get(name).specs, params, name).to_json();
-}
 
 // One closed loop into `run`'s status, metrics, frequency response, steps and wall time (the
 // last two added up, for the samples of a Monte Carlo case).
@@ -128,26 +124,11 @@ std::optional<Trace> run_samples(report::Run& run, const Suite& s, const Case& c
 CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const RunOptions& opt) {
   CaseOutput out;
   report::Run& run = out.run;
-  const ComponentSpec& cs = s.controllers[c.controller];
-  const ComponentSpec& ps = s.plants[c.plant];
-  const ComponentSpec& rs = s.references[c.reference];
-  run.id = c.id;
-  run.controller = cs.name;
-  run.plant = ps.name;
-  run.reference = rs.name;
-  run.seed = c.seed;
-  run.dt_s = s.sim.dt_s;
+  run = case_run(s, c);
   try {
-    const nlohmann::json cp = effective_params(cs, opt.full);
-    nlohmann::json pp = effective_params(ps, opt.full);
-    if (!s.sim.integrator.empty() && !pp.contains("integrator")) pp["integrator"] = s.sim.integrator;
-    const nlohmann::json rp = effective_params(rs, opt.full);
-    run.params = {{"controller", resolved(reg.controllers, cs.name, cp)},
-                  {"plant", resolved(reg.plants, ps.name, pp)},
-                  {"reference", resolved(reg.references, rs.name, rp)}};
-    auto plant = reg.plants.create(ps.name, pp);
-    auto controller = reg.controllers.create(cs.name, cp);
-    auto reference = reg.references.create(rs.name, rp);
+    const CaseParams params = case_params(s, c, opt.full);
+    run.params = resolved_params(s, c, reg, params);
+    auto [plant, controller, reference] = build_case(s, c, reg, params);
     run.integrator = plant->plant().integrator();
 
     SimConfig sim;
@@ -161,7 +142,7 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     std::optional<Trace> trace;
     if (s.uncertainty) {
       sim.controller_model = plant->nominal();
-      trace = run_samples(run, s, c, reg, cp, pp, *reference, sim);
+      trace = run_samples(run, s, c, reg, params.controller, params.plant, *reference, sim);
     } else {
       trace = simulate_into(run, *plant, *controller, *reference, sim, steps);
     }
@@ -232,20 +213,9 @@ CaseOutput run_case_isolated(const Suite& s, const Case& c, const Registries& re
   const ChildResult child = run_in_child([&] { return encode(run_case(s, c, reg, opt)); }, opt.case_timeout_s);
   if (child.kind == ChildResult::Kind::ok) return decode(child.bytes);
   CaseOutput lost;
-  lost.run.id = c.id;
-  lost.run.controller = s.controllers[c.controller].name;
-  lost.run.plant = s.plants[c.plant].name;
-  lost.run.reference = s.references[c.reference].name;
-  lost.run.seed = c.seed;
-  lost.run.dt_s = s.sim.dt_s;
+  lost.run = case_run(s, c);
   mark_lost(lost.run, child);
   return lost;
-}
-
-report::Timing to_report(const TimingResult& t) {
-  return {t.samples, t.min_ns, t.p50_ns, t.p90_ns, t.p99_ns, t.p999_ns, t.max_ns, t.mean_ns,
-          t.batch_mean_ns, t.budget_ns, t.meets_budget, t.max_rate_hz, t.clock_overhead_ns,
-          t.clock_resolution_ns, t.repetitions, t.p999_ns_worst_repetition, t.sketch_ns, {}, t.histogram};
 }
 
 // Replays a case's recorded inputs through a fresh controller (in a child with --isolate).
@@ -253,8 +223,8 @@ report::Timing to_report(const TimingResult& t) {
 void time_case(CaseOutput& o, const Suite& s, const Case& c, const Registries& reg, const RunOptions& opt,
                const StepClock& clock) {
   auto measure = [&] {
-    auto fresh = reg.controllers.create(o.run.controller, effective_params(s.controllers[c.controller], opt.full));
-    return to_report(time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock));
+    auto fresh = reg.controllers.create(o.run.controller, case_params(s, c, opt.full).controller);
+    return time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock);
   };
   try {
     if (!opt.isolate) {

@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "sim/simulate.hpp"
 #include "core/json_file.hpp"
 #include "core/text_checks.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -191,6 +191,93 @@ nlohmann::json effective_params(const ComponentSpec& spec, bool full) {
   return p;
 }
 
+namespace {
+
+// `sim`: the period, length, integrator and decimation, and the seeds (distinct: a seed is part
+// of a case's id).
+SuiteSim sim_of(const nlohmann::json& j, const std::string& source) {
+  const ParamSpecs sim_specs = {
+      ParamSpec::number("dt_s", 1e-8, "s", Range::positive(), "control period"),
+      ParamSpec::number("duration_s", 0.0, "s", Range::non_negative(), "run length (0: the reference's own)"),
+      ParamSpec::choice("integrator", "", {"", "auto", "exact", "odeint_dopri5", "odeint_rosenbrock4"},
+                        "plant integrator for every plant that sets none"),
+      ParamSpec::integer("decimation", 0, Range::closed(0, 1e9), "trace rows: one every N steps (0: auto)"),
+  };
+  nlohmann::json sim = j.value("sim", nlohmann::json::object());
+  if (!sim.is_object()) fail(source, "sim", "expected an object, got " + kind_of(sim));
+  nlohmann::json seeds = sim.contains("seeds") ? sim.at("seeds") : nlohmann::json::array({0});
+  sim.erase("seeds");
+  const ParamValues sv = settings(sim_specs, sim, source, "sim");
+  SuiteSim out;
+  out.dt_s = sv.number("dt_s");
+  out.duration_s = sv.number("duration_s");
+  out.integrator = sv.choice("integrator");
+  out.decimation = static_cast<int>(sv.integer("decimation"));
+  if (!seeds.is_array() || seeds.empty()) fail(source, "sim.seeds", "expected a non-empty list of integers");
+  out.seeds.clear();
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const bool non_negative = seeds[i].is_number_unsigned() ||
+                              (seeds[i].is_number_integer() && seeds[i].get<long long>() >= 0);
+    if (!non_negative) {
+      fail(source, "sim.seeds[" + std::to_string(i) + "]", "expected a non-negative integer, got " + kind_of(seeds[i]));
+    }
+    const auto seed = seeds[i].get<std::uint64_t>();
+    for (std::size_t k = 0; k < out.seeds.size(); ++k) {
+      if (out.seeds[k] == seed) {  // the same case twice, under one id
+        fail(source, "sim.seeds[" + std::to_string(i) + "]",
+             std::to_string(seed) + " is also sim.seeds[" + std::to_string(k) + "]; two cases would have one id");
+      }
+    }
+    out.seeds.push_back(seed);
+  }
+  return out;
+}
+
+TimingConfig timing_of(const nlohmann::json& j, const std::string& source) {
+  const ParamValues tv = settings(
+      {ParamSpec::integer("samples", 20000, Range::closed(1, 1e8), "timed steps per case"),
+       ParamSpec::integer("warmup", 2000, Range::closed(0, 1e8), "untimed steps first"),
+       ParamSpec::integer("repetitions", 3, Range::closed(1, 1000),
+                          "timed replays; quantiles from the least disturbed (lowest p99.9)")},
+      j.value("timing", nlohmann::json::object()), source, "timing");
+  TimingConfig out;
+  out.samples = static_cast<std::size_t>(tv.integer("samples"));
+  out.warmup = static_cast<std::size_t>(tv.integer("warmup"));
+  out.repetitions = static_cast<std::size_t>(tv.integer("repetitions"));
+  return out;
+}
+
+Budget budget_of(const nlohmann::json& j, const std::string& source) {
+  const ParamValues bv = settings(
+      {ParamSpec::number("rate_hz", 1e5, "Hz", Range::positive(), "target control rate"),
+       ParamSpec::number("fraction", 0.2, "", Range::open(0.0, 1.0 + 1e-12), "share of the period for step()")},
+      j.value("budget", nlohmann::json::object()), source, "budget");
+  Budget out;
+  out.rate_hz = bv.number("rate_hz");
+  out.fraction = bv.number("fraction");
+  return out;
+}
+
+// `cases`: explicit (controller, plant, reference) triples, each named by its display name.
+std::vector<Suite::Triple> cases_of(const Suite& s, const nlohmann::json& cases, const std::string& source) {
+  if (!cases.is_array()) fail(source, "cases", "expected a list, got " + kind_of(cases));
+  std::vector<Suite::Triple> out;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string path = "cases[" + std::to_string(i) + "]";
+    check_keys(cases[i], {"controller", "plant", "reference"}, source, path);
+    const auto index = [&](const std::vector<ComponentSpec>& specs, const char* key) {
+      return find_display(specs, string_at(cases[i], key, source, path, true), source, path + "." + key);
+    };
+    const std::size_t controller = index(s.controllers, "controller");
+    const std::size_t plant = index(s.plants, "plant");
+    out.push_back({controller, plant, index(s.references, "reference")});
+  }
+  if (out.empty()) fail(source, "cases", "empty list: nothing to run");
+  return out;
+}
+
+}  // namespace
+
 Suite parse_suite(const nlohmann::json& j, const std::string& source, const Registries& reg) {
   check_keys(j, {"name", "description", "controllers", "plants", "references", "sim", "timing", "budget", "cases",
                  "tuning", "uncertainty"},
@@ -209,71 +296,11 @@ Suite parse_suite(const nlohmann::json& j, const std::string& source, const Regi
   s.controllers = components(j, "controllers", reg.controllers, source);
   s.plants = components(j, "plants", reg.plants, source);
   s.references = components(j, "references", reg.references, source);
-
-  const ParamSpecs sim_specs = {
-      ParamSpec::number("dt_s", 1e-8, "s", Range::positive(), "control period"),
-      ParamSpec::number("duration_s", 0.0, "s", Range::non_negative(), "run length (0: the reference's own)"),
-      ParamSpec::choice("integrator", "", {"", "auto", "exact", "odeint_dopri5", "odeint_rosenbrock4"},
-                        "plant integrator for every plant that sets none"),
-      ParamSpec::integer("decimation", 0, Range::closed(0, 1e9), "trace rows: one every N steps (0: auto)"),
-  };
-  nlohmann::json sim = j.value("sim", nlohmann::json::object());
-  if (!sim.is_object()) fail(source, "sim", "expected an object, got " + kind_of(sim));
-  nlohmann::json seeds = sim.contains("seeds") ? sim.at("seeds") : nlohmann::json::array({0});
-  sim.erase("seeds");
-  const ParamValues sv = settings(sim_specs, sim, source, "sim");
-  s.sim.dt_s = sv.number("dt_s");
-  s.sim.duration_s = sv.number("duration_s");
-  s.sim.integrator = sv.choice("integrator");
-  s.sim.decimation = static_cast<int>(sv.integer("decimation"));
-  if (!seeds.is_array() || seeds.empty()) fail(source, "sim.seeds", "expected a non-empty list of integers");
-  s.sim.seeds.clear();
-  for (std::size_t i = 0; i < seeds.size(); ++i) {
-    const bool non_negative = seeds[i].is_number_unsigned() ||
-                              (seeds[i].is_number_integer() && seeds[i].get<long long>() >= 0);
-    if (!non_negative) {
-      fail(source, "sim.seeds[" + std::to_string(i) + "]", "expected a non-negative integer, got " + kind_of(seeds[i]));
-    }
-    const auto seed = seeds[i].get<std::uint64_t>();
-    for (std::size_t k = 0; k < s.sim.seeds.size(); ++k) {
-      if (s.sim.seeds[k] == seed) {  // the same case twice, under one id
-        fail(source, "sim.seeds[" + std::to_string(i) + "]",
-             std::to_string(seed) + " is also sim.seeds[" + std::to_string(k) + "]; two cases would have one id");
-      }
-    }
-    s.sim.seeds.push_back(seed);
-  }
-
-  const ParamValues tv = settings(
-      {ParamSpec::integer("samples", 20000, Range::closed(1, 1e8), "timed steps per case"),
-       ParamSpec::integer("warmup", 2000, Range::closed(0, 1e8), "untimed steps first"),
-       ParamSpec::integer("repetitions", 3, Range::closed(1, 1000),
-                          "timed replays; quantiles from the least disturbed (lowest p99.9)")},
-      j.value("timing", nlohmann::json::object()), source, "timing");
-  s.timing.samples = static_cast<std::size_t>(tv.integer("samples"));
-  s.timing.warmup = static_cast<std::size_t>(tv.integer("warmup"));
-  s.timing.repetitions = static_cast<std::size_t>(tv.integer("repetitions"));
-  const ParamValues bv = settings(
-      {ParamSpec::number("rate_hz", 1e5, "Hz", Range::positive(), "target control rate"),
-       ParamSpec::number("fraction", 0.2, "", Range::open(0.0, 1.0 + 1e-12), "share of the period for step()")},
-      j.value("budget", nlohmann::json::object()), source, "budget");
-  s.budget.rate_hz = bv.number("rate_hz");
-  s.budget.fraction = bv.number("fraction");
-
+  s.sim = sim_of(j, source);
+  s.timing = timing_of(j, source);
+  s.budget = budget_of(j, source);
   check_step_counts(s, reg);
-
-  if (j.contains("cases")) {
-    const auto& cases = j.at("cases");
-    if (!cases.is_array()) fail(source, "cases", "expected a list, got " + kind_of(cases));
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      const std::string path = "cases[" + std::to_string(i) + "]";
-      check_keys(cases[i], {"controller", "plant", "reference"}, source, path);
-      s.cases.push_back({find_display(s.controllers, string_at(cases[i], "controller", source, path, true), source, path + ".controller"),
-                         find_display(s.plants, string_at(cases[i], "plant", source, path, true), source, path + ".plant"),
-                         find_display(s.references, string_at(cases[i], "reference", source, path, true), source, path + ".reference")});
-    }
-    if (s.cases.empty()) fail(source, "cases", "empty list: nothing to run");
-  }
+  if (j.contains("cases")) s.cases = cases_of(s, j.at("cases"), source);
   if (j.contains("uncertainty")) s.uncertainty = uncertainty_of(s, j.at("uncertainty"), reg);
   return s;
 }

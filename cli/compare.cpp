@@ -4,9 +4,9 @@
 
 #include "cli/inputs.hpp"
 #include "cli/subcommand.hpp"
+#include "compare/compare.hpp"
 #include "core/config_error.hpp"
 #include "core/json_file.hpp"
-#include "compare/compare.hpp"
 
 namespace ctrlbench::cli {
 namespace {

@@ -7,10 +7,10 @@
 #include <memory>
 #include <sstream>
 
+#include "bench/builtin_suites.hpp"
+#include "bench/cost/cost.hpp"
 #include "cli/inputs.hpp"
 #include "cli/subcommand.hpp"
-#include "bench/cost/cost.hpp"
-#include "bench/builtin_suites.hpp"
 
 namespace ctrlbench::cli {
 namespace {

@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "cli/subcommand.hpp"
-#include "sim/hysteresis_loop.hpp"
 #include "core/config_error.hpp"
+#include "sim/hysteresis_loop.hpp"
 
 namespace ctrlbench::cli {
 namespace {

@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "cli/subcommand.hpp"
 #include "bench/shard/merge.hpp"
+#include "cli/subcommand.hpp"
 
 namespace ctrlbench::cli {
 

@@ -6,15 +6,15 @@
 
 #include <unistd.h>
 
-#include "cli/inputs.hpp"
-#include "cli/subcommand.hpp"
-#include "reports/page/html_job.hpp"
 #include "bench/preflight.hpp"
 #include "bench/run_estimate.hpp"
 #include "bench/runner.hpp"
 #include "bench/shard/shard.hpp"
+#include "cli/inputs.hpp"
+#include "cli/subcommand.hpp"
 #include "core/run_guard.hpp"
 #include "core/scratch.hpp"
+#include "reports/page/html_job.hpp"
 #include "reports/summary.hpp"
 
 namespace ctrlbench::cli {

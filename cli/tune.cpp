@@ -7,9 +7,9 @@
 
 #include <unistd.h>
 
+#include "bench/progress.hpp"
 #include "cli/inputs.hpp"
 #include "cli/subcommand.hpp"
-#include "bench/progress.hpp"
 #include "core/atomic_file.hpp"
 #include "core/json_file.hpp"
 #include "tune/tune_suite.hpp"

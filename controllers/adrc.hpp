@@ -19,8 +19,8 @@
 /// model's limits, so the estimate of f does not wind up when the output saturates.
 /// `feedforward = false` drops ṙ and r̈ from the law (the PD acts on −z2 and the error only).
 
-#include "framework/controller.hpp"
 #include "core/voltage_limits.hpp"
+#include "framework/controller.hpp"
 
 namespace ctrlbench {
 

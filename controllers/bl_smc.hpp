@@ -7,8 +7,8 @@
 
 #include <algorithm>
 
-#include "framework/controller.hpp"
 #include "core/voltage_limits.hpp"
+#include "framework/controller.hpp"
 
 namespace ctrlbench {
 

@@ -12,8 +12,8 @@
 /// Discrete transfer function without limits: C(z) = Kp + Ki·Ts/(1 − z⁻¹)
 /// + Kd·(1 − z⁻¹)/((Tf + Ts) − Tf·z⁻¹).
 
-#include "framework/controller.hpp"
 #include "core/voltage_limits.hpp"
+#include "framework/controller.hpp"
 
 namespace ctrlbench {
 

@@ -21,9 +21,9 @@
 #include <cmath>
 #include <optional>
 
-#include "framework/controller.hpp"
 #include "controllers/terminal_powers.hpp"
 #include "core/voltage_limits.hpp"
+#include "framework/controller.hpp"
 
 namespace ctrlbench {
 

@@ -5,8 +5,8 @@
 
 #include <limits>
 
-#include "framework/params.hpp"
 #include "core/voltage_limits.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

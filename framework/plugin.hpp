@@ -22,8 +22,8 @@
 #include "framework/controller.hpp"
 #include "framework/params.hpp"
 #include "framework/plant.hpp"
-#include "framework/registries.hpp"
 #include "framework/reference.hpp"
+#include "framework/registries.hpp"
 
 namespace ctrlbench {
 

@@ -3,9 +3,9 @@
 /// The three registries a run looks names up in, and that built-ins and plugins fill.
 
 #include "framework/controller.hpp"
+#include "framework/reference.hpp"
 #include "framework/registry.hpp"
 #include "framework/sampled_plant.hpp"
-#include "framework/reference.hpp"
 
 namespace ctrlbench {
 

@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "framework/params.hpp"
 #include "core/text_checks.hpp"
+#include "framework/params.hpp"
 
 namespace ctrlbench {
 

@@ -1,5 +1,6 @@
 #include "metrics/metric_table.hpp"
 
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -19,57 +20,57 @@ constexpr double kItae = 1e-27;         // m·s²
 constexpr double kOther = 1e-12;
 
 constexpr std::array kTable{
-    MetricInfo{"rmse_m", "m", Direction::lower, kRel, kMetres, "RMSE nm", 1e9, "%.4g", "root mean square of e = y - r"},
-    MetricInfo{"max_abs_error_m", "m", Direction::lower, kRel, kMetres, "max|e| nm", 1e9, "%.4g", "largest |e|"},
+    MetricInfo{"rmse_m", "m", Direction::lower, kRel, kMetres, "RMSE nm", 1e9, "%.4g", "root mean square of e = y - r", Origin::accumulator},
+    MetricInfo{"max_abs_error_m", "m", Direction::lower, kRel, kMetres, "max|e| nm", 1e9, "%.4g", "largest |e|", Origin::accumulator},
     MetricInfo{"error_at_max_m", "m", Direction::abs_lower, kRel, kMetres, "e at max nm", 1e9, "%.4g",
-               "the signed e where |e| is largest"},
+               "the signed e where |e| is largest", Origin::accumulator},
     MetricInfo{"time_at_max_s", "s", Direction::informational, kRel, kOther, "t at max ms", 1e3, "%.4g",
-               "when |e| is largest"},
-    MetricInfo{"iae", "m*s", Direction::lower, kRel, kIae, "IAE nm*s", 1e9, "%.4g", "integral of |e|"},
-    MetricInfo{"ise", "m^2*s", Direction::lower, kRel, kIse, "ISE nm^2*s", 1e18, "%.4g", "integral of e^2"},
-    MetricInfo{"itae", "m*s^2", Direction::lower, kRel, kItae, "ITAE nm*s^2", 1e9, "%.4g", "integral of t*|e|"},
-    MetricInfo{"u_max_abs_v", "V", Direction::lower, kRel, kOther, "u_max V", 1.0, "%.3g", "largest |u| applied"},
-    MetricInfo{"u_rms_v", "V", Direction::lower, kRel, kOther, "u_rms V", 1.0, "%.3g", "root mean square of u"},
+               "when |e| is largest", Origin::accumulator},
+    MetricInfo{"iae", "m*s", Direction::lower, kRel, kIae, "IAE nm*s", 1e9, "%.4g", "integral of |e|", Origin::accumulator},
+    MetricInfo{"ise", "m^2*s", Direction::lower, kRel, kIse, "ISE nm^2*s", 1e18, "%.4g", "integral of e^2", Origin::accumulator},
+    MetricInfo{"itae", "m*s^2", Direction::lower, kRel, kItae, "ITAE nm*s^2", 1e9, "%.4g", "integral of t*|e|", Origin::accumulator},
+    MetricInfo{"u_max_abs_v", "V", Direction::lower, kRel, kOther, "u_max V", 1.0, "%.3g", "largest |u| applied", Origin::accumulator},
+    MetricInfo{"u_rms_v", "V", Direction::lower, kRel, kOther, "u_rms V", 1.0, "%.3g", "root mean square of u", Origin::accumulator},
     MetricInfo{"u_total_variation_v_per_s", "V/s", Direction::lower, kRel, kOther, "TV(u) V/s", 1.0, "%.3g",
-               "sum of |u_k - u_k-1| per second: chattering"},
+               "sum of |u_k - u_k-1| per second: chattering", Origin::accumulator},
     MetricInfo{"saturation_fraction", "1", Direction::lower, kRel, kOther, "saturated %", 100.0, "%.3g",
-               "fraction of steps the commanded u was at or beyond a limit (controller clamp or amplifier)"},
+               "fraction of steps the commanded u was at or beyond a limit (controller clamp or amplifier)", Origin::accumulator},
     MetricInfo{"settling_time_s", "s", Direction::lower, kRel, kOther, "settle ms", 1e3, "%.4g",
-               "step: last exit from the 1 % band"},
+               "step: last exit from the 1 % band", Origin::accumulator},
     MetricInfo{"overshoot_pct", "%", Direction::lower, kRel, kOther, "overshoot%", 1.0, "%.3g",
-               "step: peak beyond the target, % of the step"},
-    MetricInfo{"rise_time_s", "s", Direction::lower, kRel, kOther, "rise ms", 1e3, "%.4g", "step: 10 % to 90 %"},
+               "step: peak beyond the target, % of the step", Origin::accumulator},
+    MetricInfo{"rise_time_s", "s", Direction::lower, kRel, kOther, "rise ms", 1e3, "%.4g", "step: 10 % to 90 %", Origin::accumulator},
     MetricInfo{"settling_time_band_s", "s", Direction::lower, kRel, kOther, "settle band ms", 1e3, "%.4g",
-               "step: last exit from the absolute band settle_band_m"},
+               "step: last exit from the absolute band settle_band_m", Origin::accumulator},
     MetricInfo{"post_rise_max_abs_error_m", "m", Direction::lower, kRel, kMetres, "max|e| after rise nm", 1e9, "%.4g",
-               "step: largest |e| once the output first reached 90 % of the step"},
+               "step: largest |e| once the output first reached 90 % of the step", Origin::accumulator},
     MetricInfo{"steady_state_error_m", "m", Direction::abs_lower, kRel, kMetres, "e_ss nm", 1e9, "%.4g",
-               "mean e over the last 10 %"},
-    MetricInfo{"stairs", "1", Direction::two_sided, 0.0, 0.0, "stairs", 1.0, "%.0f", "staircase: stairs run"},
+               "mean e over the last 10 %", Origin::accumulator},
+    MetricInfo{"stairs", "1", Direction::two_sided, 0.0, 0.0, "stairs", 1.0, "%.0f", "staircase: stairs run", Origin::accumulator},
     MetricInfo{"stairs_settled", "1", Direction::higher, 0.0, 0.0, "settled", 1.0, "%.0f",
-               "staircase: stairs that settled"},
+               "staircase: stairs that settled", Origin::accumulator},
     MetricInfo{"stair_settling_time_mean_s", "s", Direction::lower, kRel, kOther, "settle ms", 1e3, "%.4g",
-               "staircase: mean settling time of the settled stairs"},
+               "staircase: mean settling time of the settled stairs", Origin::accumulator},
     MetricInfo{"stair_settling_time_max_s", "s", Direction::lower, kRel, kOther, "settle max ms", 1e3, "%.4g",
-               "staircase: longest settling time"},
+               "staircase: longest settling time", Origin::accumulator},
     MetricInfo{"stair_overshoot_max_pct", "%", Direction::lower, kRel, kOther, "overshoot%", 1.0, "%.3g",
-               "staircase: largest overshoot, % of a stair"},
+               "staircase: largest overshoot, % of a stair", Origin::accumulator},
     MetricInfo{"within_half_stair_fraction", "1", Direction::higher, kRel, kOther, "within half %", 100.0, "%.3g",
-               "staircase: fraction of steps within half a stair of r"},
+               "staircase: fraction of steps within half a stair of r", Origin::accumulator},
     MetricInfo{"scan_rmse_m", "m", Direction::lower, kRel, kMetres, "scan RMS nm", 1e9, "%.4g",
-               "triangle scan: RMS of e over the central 80 % of each whole ramp"},
+               "triangle scan: RMS of e over the central 80 % of each whole ramp", Origin::accumulator},
     MetricInfo{"scan_max_abs_error_m", "m", Direction::lower, kRel, kMetres, "scan max nm", 1e9, "%.4g",
-               "triangle scan: largest |e| over the central 80 % of each whole ramp"},
+               "triangle scan: largest |e| over the central 80 % of each whole ramp", Origin::accumulator},
     MetricInfo{"hold_noise_rms_m", "m", Direction::lower, kRel, kMetres, "hold RMS nm", 1e9, "%.4g",
-               "hold: RMS of e (true position) over the hold, after the settle"},
+               "hold: RMS of e (true position) over the hold, after the settle", Origin::accumulator},
     MetricInfo{"hold_noise_pp_m", "m", Direction::lower, kRel, kMetres, "hold p-p nm", 1e9, "%.4g",
-               "hold: peak-to-peak of e over the hold, after the settle"},
+               "hold: peak-to-peak of e over the hold, after the settle", Origin::accumulator},
     MetricInfo{"bandwidth_hz", "Hz", Direction::higher, kRel, kOther, "bandwidth Hz", 1.0, "%.4g",
-               "stepped sine: -3 dB frequency of the closed loop y/r"},
+               "stepped sine: -3 dB frequency of the closed loop y/r", Origin::accumulator},
     MetricInfo{"peak_gain_db", "dB", Direction::lower, kRel, kOther, "peak gain dB", 1.0, "%.3g",
-               "stepped sine: largest closed-loop gain |y/r|"},
+               "stepped sine: largest closed-loop gain |y/r|", Origin::accumulator},
     MetricInfo{"failure_rate", "1", Direction::lower, 0.0, 0.0, "fail %", 100.0, "%.3g",
-               "Monte Carlo: share of the samples whose status is not ok"},
+               "Monte Carlo: share of the samples whose status is not ok", Origin::samples},
 };
 
 constexpr std::array<std::string_view, 6> kDirectionNames{"lower", "higher", "abs_lower", "two_sided",
@@ -90,6 +91,23 @@ const MetricInfo& metric(std::string_view name) {
   const MetricInfo* m = find_metric(name);
   if (!m) throw std::logic_error("metric " + std::string(name) + " is not in metrics/metric_table.cpp");
   return *m;
+}
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const MetricInfo& m : kTable) {
+      if (m.origin == Origin::accumulator) n.emplace_back(m.name);
+    }
+    std::sort(n.begin(), n.end());
+    return n;
+  }();
+  return names;
+}
+
+bool is_metric_name(const std::string& name) {
+  const auto& n = metric_names();
+  return std::binary_search(n.begin(), n.end(), name);
 }
 
 std::string_view to_string(Direction d) { return kDirectionNames[static_cast<std::size_t>(d)]; }

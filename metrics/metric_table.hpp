@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace ctrlbench::report {
 
@@ -16,6 +17,10 @@ namespace ctrlbench::report {
 /// count that must not move); `informational`: listed when it changes, never a regression
 /// (where the largest error fell, judged through the error itself).
 enum class Direction { lower, higher, abs_lower, two_sided, informational, ignore };
+
+/// Where a metric's value comes from: a run's accumulator (metrics/metrics.hpp), or the summary
+/// of a Monte Carlo run's samples (results/monte_carlo.hpp).
+enum class Origin { accumulator, samples };
 
 struct MetricInfo {
   std::string_view name;         ///< JSON key; carries its unit
@@ -27,6 +32,7 @@ struct MetricInfo {
   double scale;                  ///< value × scale is what the tables show (m → nm: 1e9)
   const char* format;            ///< printf format of the scaled value
   std::string_view description;  ///< one line for --help and the README
+  Origin origin;
 };
 
 /// Every metric, in the order the README lists them.
@@ -36,6 +42,13 @@ const MetricInfo* find_metric(std::string_view name);
 /// The entry for `name`; throws std::logic_error naming it when the table does not know it
 /// (a metric written by the code but not described here is a programming error).
 const MetricInfo& metric(std::string_view name);
+
+/// The names of the metrics a run's accumulator can write, sorted: the names a user may give a
+/// tuning cost or constraint, checked before anything runs. tests/metrics/metric_names_test.cpp
+/// keeps them equal to what the metrics produce for the built-in references.
+const std::vector<std::string>& metric_names();
+/// True when `name` is in metric_names().
+bool is_metric_name(const std::string& name);
 
 std::string_view to_string(Direction d);
 /// "lower", "higher", "abs_lower", "two_sided", "informational", "ignore"; false otherwise.

@@ -3,10 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include "bench/builtins.hpp"
-#include "sim/recorded_inputs.hpp"
 #include "controllers/fixed_power.hpp"
 #include "controllers/terminal_powers.hpp"
 #include "controllers/tsm_smdo.hpp"
+#include "sim/recorded_inputs.hpp"
 
 namespace {
 

@@ -25,9 +25,9 @@
 
 #include <Eigen/Core>
 
+#include "framework/plant.hpp"
 #include "plants/bouc_wen.hpp"
 #include "plants/disturbance.hpp"
-#include "framework/plant.hpp"
 
 namespace ctrlbench {
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "results/json_number.hpp"
 #include "metrics/metric_table.hpp"
+#include "results/json_number.hpp"
 #include "results/report.hpp"
 
 namespace ctrlbench::report {

@@ -16,9 +16,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/frequency_point.hpp"
-#include "core/step_histogram.hpp"
 #include "metrics/metric_table.hpp"
 #include "results/monte_carlo.hpp"
+#include "sim/timing.hpp"
 
 namespace ctrlbench::report {
 
@@ -28,27 +28,7 @@ inline constexpr int kSchemaVersion = 2;  ///< the version this ctrlbench writes
 /// is version 2 without samples and pairs.
 inline constexpr std::array<int, 2> kKnownSchemaVersions{1, 2};
 
-/// Per-step compute time of one run's controller, ns (design.md §8).
-struct Timing {
-  std::size_t samples = 0;
-  double min_ns = 0, p50_ns = 0, p90_ns = 0, p99_ns = 0, p999_ns = 0, max_ns = 0, mean_ns = 0;
-  double batch_mean_ns = 0, budget_ns = 0;
-  bool meets_budget = false;
-  double max_rate_hz = 0;
-  double clock_overhead_ns = 0;
-  double clock_resolution_ns = 0;
-  std::size_t repetitions = 0;
-  double p999_ns_worst_repetition = 0;
-  std::vector<double> sketch_ns;  ///< per-step means of 200 consecutive blocks of steps
-  std::string host;               ///< where it was timed (empty in reports that predate it)
-  StepHistogram histogram;        ///< every timed step (empty in reports that predate it)
-  /// Instructions (callgrind's Ir) a step of Controller::step on the recorded inputs, and a
-  /// step of the whole closed loop: `ctrlbench cost` measures them (bench/cost/cost.hpp); 0
-  /// where not measured. Exact and the same on every run of one binary, so CI can gate on
-  /// them tightly; blind to latency and cache effects, so the wall-time statistics stay.
-  double instructions_per_step = 0;
-  double loop_instructions_per_step = 0;
-};
+using Timing = ::ctrlbench::Timing;  ///< sim/timing.hpp: the one timing type
 
 struct Run {
   std::string id;          ///< controller/plant/reference[/seed], labels where given

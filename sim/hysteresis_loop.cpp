@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/simulate.hpp"
 #include "controllers/open_loop.hpp"
 #include "framework/params.hpp"
 #include "references/waveforms.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "sim/trace.hpp"
 #include "framework/sampled_plant.hpp"
+#include "sim/trace.hpp"
 
 namespace ctrlbench {
 

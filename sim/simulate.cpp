@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/closed_loop.hpp"
 #include "controllers/adrc.hpp"
 #include "controllers/bl_smc.hpp"
 #include "controllers/pid.hpp"
 #include "controllers/tsm_smdo.hpp"
 #include "framework/params.hpp"
 #include "plants/second_order_plant.hpp"
+#include "sim/closed_loop.hpp"
 
 namespace ctrlbench {
 

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <optional>
 
+#include "framework/controller.hpp"
+#include "framework/reference.hpp"
+#include "framework/sampled_plant.hpp"
 #include "metrics/metrics.hpp"
 #include "sim/trace.hpp"
-#include "framework/controller.hpp"
-#include "framework/sampled_plant.hpp"
-#include "framework/reference.hpp"
 
 namespace ctrlbench {
 

@@ -93,10 +93,10 @@ double quantile(const std::vector<double>& sorted, double q) noexcept {
   return sorted[std::min(sorted.size() - 1, rank == 0 ? 0 : rank - 1)];
 }
 
-TimingResult time_steps(Controller& controller, const NominalModel& model, double Ts,
+Timing time_steps(Controller& controller, const NominalModel& model, double Ts,
                         const std::vector<Sample>& inputs, const TimingConfig& config,
                         const Budget& budget, const StepClock& clock) {
-  TimingResult r;
+  Timing r;
   r.budget_ns = budget.ns();
   r.clock_overhead_ns = clock.ns(static_cast<std::uint64_t>(clock.overhead_ticks()));
   r.clock_resolution_ns = clock.resolution_ns();

@@ -7,10 +7,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
-#include "framework/controller.hpp"
 #include "core/step_histogram.hpp"
+#include "framework/controller.hpp"
 
 namespace ctrlbench {
 
@@ -30,7 +31,9 @@ struct Budget {
   double ns() const noexcept { return fraction / rate_hz * 1e9; }
 };
 
-struct TimingResult {
+/// Per-step compute time of one run's controller, ns (design.md §8): what time_steps measures
+/// and what a report's run carries (results/report.hpp writes and reads it).
+struct Timing {
   std::size_t samples = 0;
   double min_ns = 0, p50_ns = 0, p90_ns = 0, p99_ns = 0, p999_ns = 0, max_ns = 0, mean_ns = 0;
   double batch_mean_ns = 0;      ///< N steps timed together, / N: throughput
@@ -45,8 +48,16 @@ struct TimingResult {
   /// `ctrlbench compare` tests two runs on. A block lasts many clock steps, so unlike single
   /// steps below the clock's resolution its mean is not a rounding artefact.
   std::vector<double> sketch_ns;
-  /// Every timed step of the replay the quantiles come from: the whole distribution.
+  std::string host;  ///< where it was timed (empty in reports that predate it)
+  /// Every timed step of the replay the quantiles come from: the whole distribution (empty in
+  /// reports that predate it).
   StepHistogram histogram;
+  /// Instructions (callgrind's Ir) a step of Controller::step on the recorded inputs, and a
+  /// step of the whole closed loop: `ctrlbench cost` measures them (bench/cost/cost.hpp); 0
+  /// where not measured. Exact and the same on every run of one binary, so CI can gate on
+  /// them tightly; blind to latency and cache effects, so the wall-time statistics stay.
+  double instructions_per_step = 0;
+  double loop_instructions_per_step = 0;
 };
 
 inline constexpr std::size_t kSketchSize = 200;
@@ -71,7 +82,7 @@ class StepClock {
 };
 
 /// Times `controller` (freshly reset to `model`, `Ts`) on `inputs`.
-TimingResult time_steps(Controller& controller, const NominalModel& model, double Ts,
+Timing time_steps(Controller& controller, const NominalModel& model, double Ts,
                         const std::vector<Sample>& inputs, const TimingConfig& config,
                         const Budget& budget, const StepClock& clock);
 

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/simulate.hpp"
 #include "core/exception_text.hpp"
 #include "core/worker_pool.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench::tune {
 namespace {

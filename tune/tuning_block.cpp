@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "metrics/metric_names.hpp"
+#include "metrics/metric_table.hpp"
 
 namespace ctrlbench::tune {
 namespace {
@@ -66,9 +66,9 @@ struct Reader {
     return out;
   }
   void metric(const std::string& name, const std::string& path) const {
-    if (is_metric_name(name)) return;
+    if (report::is_metric_name(name)) return;
     std::string known;
-    for (const auto& m : metric_names()) known += (known.empty() ? "" : ", ") + m;
+    for (const auto& m : report::metric_names()) known += (known.empty() ? "" : ", ") + m;
     fail(path, "unknown metric; known: " + known);
   }
 };

@@ -17,12 +17,12 @@
 #define CTRLBENCH_HAVE_CALLGRIND 0
 #endif
 
-#include "sim/simulate.hpp"
+#include "bench/case.hpp"
 #include "core/config_error.hpp"
 #include "core/exception_text.hpp"
-#include "framework/params.hpp"
 #include "core/scratch.hpp"
 #include "results/context.hpp"
+#include "sim/simulate.hpp"
 
 extern char** environ;
 
@@ -33,17 +33,6 @@ constexpr const char* kLabelPrefix = "ctrlbench-cost ";
 
 std::string label(std::size_t index, const char* region, long long steps) {
   return kLabelPrefix + std::to_string(index) + " " + region + " " + std::to_string(steps);
-}
-
-// What a case's components are, as the runner makes them (bench/runner.cpp).
-struct Parts {
-  nlohmann::json cp, pp, rp;
-};
-Parts parts_of(const Suite& s, const Case& c) {
-  Parts p{effective_params(s.controllers[c.controller], false), effective_params(s.plants[c.plant], false),
-          effective_params(s.references[c.reference], false)};
-  if (!s.sim.integrator.empty() && !p.pp.contains("integrator")) p.pp["integrator"] = s.sim.integrator;
-  return p;
 }
 
 SimConfig region_config(const Suite& s, const Case& c, long long steps) {
@@ -72,10 +61,9 @@ void counted(const std::string& name, F&& region) {
 }
 
 void run_case_regions(const Suite& s, const Case& c, std::size_t index, const Registries& reg, long long steps) {
-  const Parts p = parts_of(s, c);
-  auto plant = reg.plants.create(s.plants[c.plant].name, p.pp);
-  auto controller = reg.controllers.create(s.controllers[c.controller].name, p.cp);
-  auto reference = reg.references.create(s.references[c.reference].name, p.rp);
+  // The case's components as the runner makes them (bench/case.hpp), the shortened params.
+  const CaseParams p = case_params(s, c, false);
+  auto [plant, controller, reference] = build_case(s, c, reg, p);
   for (const long long n : {steps, 2 * steps}) {
     const SimConfig sim = region_config(s, c, n);
     counted(label(index, "loop", n), [&] { (void)simulate(*plant, *controller, *reference, sim); });
@@ -86,7 +74,7 @@ void run_case_regions(const Suite& s, const Case& c, std::size_t index, const Re
   const Trace tr = simulate(*plant, *controller, *reference, rec);
   if (tr.diverged || tr.inputs.size() != rec.input_samples) return;  // no step counts
   const NominalModel model = plant->nominal();
-  auto fresh = reg.controllers.create(s.controllers[c.controller].name, p.cp);
+  auto fresh = reg.controllers.create(s.controllers[c.controller].name, p.controller);
   volatile double sink = 0;
   for (const long long n : {steps, 2 * steps}) {
     fresh->reset(model, s.sim.dt_s);
@@ -218,21 +206,10 @@ report::Report measure_cost(const Suite& suite, const std::vector<Case>& cases, 
   r.suite = suite.as_given;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
-    report::Run run;
-    run.id = c.id;
-    run.controller = suite.controllers[c.controller].name;
-    run.plant = suite.plants[c.plant].name;
-    run.reference = suite.references[c.reference].name;
-    run.seed = c.seed;
-    run.dt_s = suite.sim.dt_s;
+    report::Run run = case_run(suite, c);
     run.steps = 2 * steps;
     try {
-      const Parts p = parts_of(suite, c);
-      run.params = {{"controller", validate_params(registries.controllers.get(run.controller).specs, p.cp,
-                                                   run.controller).to_json()},
-                    {"plant", validate_params(registries.plants.get(run.plant).specs, p.pp, run.plant).to_json()},
-                    {"reference", validate_params(registries.references.get(run.reference).specs, p.rp,
-                                                  run.reference).to_json()}};
+      run.params = resolved_params(suite, c, registries, case_params(suite, c, false));
     } catch (...) {
       run.status = "error";
       run.error = current_exception_text();

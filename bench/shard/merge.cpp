@@ -128,16 +128,13 @@ Run join_parts(const std::vector<Part>& parts, std::size_t samples) {
   return out;
 }
 
-}  // namespace
-
-Report merge_shards(const std::vector<ShardInput>& shards) {
-  if (shards.empty()) throw ConfigError("merge: no shard reports given");
-  std::vector<Block> blocks;
-  for (const auto& in : shards) blocks.push_back(read_block(in));
-
+// The shards are of one partition of one suite, built by one binary, each index once and none
+// missing: shard index → its position in `shards`.
+std::map<std::size_t, std::size_t> check_one_partition(const std::vector<Block>& blocks,
+                                                       const std::vector<ShardInput>& shards) {
   const Block& first = blocks.front();
   const std::string& first_source = shards.front().source;
-  std::map<std::size_t, std::size_t> by_index;  // shard index → position in `shards`
+  std::map<std::size_t, std::size_t> by_index;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     const Block& b = blocks[k];
     const std::string& source = shards[k].source;
@@ -161,13 +158,15 @@ Report merge_shards(const std::vector<ShardInput>& shards) {
     if (!by_index.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i) + "/" + std::to_string(first.count);
   }
   if (!missing.empty()) throw ConfigError("merge: missing shard" + std::string(missing.find(',') == std::string::npos ? " " : "s ") + missing);
+  return by_index;
+}
 
-  // Every item exactly once; each case's parts, in the order of their samples.
-  const std::size_t per_case = first.samples_per_case;
-  const std::size_t cases = first.total_items / per_case;
-  std::vector<bool> covered(first.total_items, false);
-  std::vector<std::vector<Part>> parts(cases);
-  std::set<std::string> hosts;
+// Every item exactly once; each case's parts, in the order of their samples.
+std::vector<std::vector<Part>> parts_of_cases(const std::vector<Block>& blocks, const std::vector<ShardInput>& shards) {
+  const std::size_t per_case = blocks.front().samples_per_case;
+  const std::size_t total = blocks.front().total_items;
+  std::vector<bool> covered(total, false);
+  std::vector<std::vector<Part>> parts(total / per_case);
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     std::size_t run = 0;
     for (std::size_t n = 0; n < blocks[k].items.size(); ++n) {
@@ -183,11 +182,24 @@ Report merge_shards(const std::vector<ShardInput>& shards) {
         of_case.push_back({&shards[k].source, &shards[k].report.runs[run++], {item % per_case}});
       }
     }
-    hosts.insert(shards[k].report.context.value("host", std::string("unknown")));
   }
   for (std::size_t i = 0; i < covered.size(); ++i) {
     if (!covered[i]) throw ConfigError("merge: item " + std::to_string(i) + " is in no shard");
   }
+  return parts;
+}
+
+}  // namespace
+
+Report merge_shards(const std::vector<ShardInput>& shards) {
+  if (shards.empty()) throw ConfigError("merge: no shard reports given");
+  std::vector<Block> blocks;
+  for (const auto& in : shards) blocks.push_back(read_block(in));
+  const Block& first = blocks.front();
+  const auto by_index = check_one_partition(blocks, shards);
+  const auto parts = parts_of_cases(blocks, shards);
+  std::set<std::string> hosts;
+  for (const auto& in : shards) hosts.insert(in.report.context.value("host", std::string("unknown")));
 
   Report out;
   out.context = shards[by_index.at(0)].report.context;
@@ -197,13 +209,13 @@ Report merge_shards(const std::vector<ShardInput>& shards) {
   if (hosts.size() > 1) out.context.erase("calibration_kernel_ns");
   out.suite = shards[by_index.at(0)].report.suite;
   if (out.suite.contains("as_run")) {
-    out.suite["as_run"]["cases"] = cases;
+    out.suite["as_run"]["cases"] = parts.size();
     out.suite["as_run"]["shards"] = first.count;
     out.suite["as_run"]["suite_sha256"] = first.suite_sha256;
     out.suite["as_run"].erase("threads");
   }
   for (const auto& of_case : parts) {
-    out.runs.push_back(join_parts(of_case, per_case));
+    out.runs.push_back(join_parts(of_case, first.samples_per_case));
   }
   // Aggregates and pairs need every sample of every controller: computed here, from the joined
   // samples, by the code one process runs.

@@ -8,9 +8,10 @@
 
 #include <openssl/evp.h>
 
-#include "sim/simulate.hpp"
+#include "bench/case.hpp"
 #include "core/build_info.hpp"
 #include "core/config_error.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -70,9 +71,9 @@ std::vector<long long> period_steps(const Suite& s, const std::vector<Case>& cas
   std::vector<long long> steps;
   steps.reserve(cases.size());
   for (const Case& c : cases) {
-    const ComponentSpec& rs = s.references[c.reference];
     try {
-      steps.push_back(std::max(1LL, step_count(sim, *reg.references.create(rs.name, effective_params(rs, full)))));
+      const auto reference = reg.references.create(s.references[c.reference].name, case_params(s, c, full).reference);
+      steps.push_back(std::max(1LL, step_count(sim, *reference)));
     } catch (...) {  // the run reports it (whatever was thrown); here it only weighs nothing
       steps.push_back(1);
     }

@@ -3,10 +3,10 @@
 #include <fstream>
 #include <optional>
 
-#include "sim/hysteresis_loop.hpp"
 #include "bench/runner.hpp"
 #include "core/scratch.hpp"
 #include "reports/page/html_report.hpp"
+#include "sim/hysteresis_loop.hpp"
 
 namespace ctrlbench {
 

@@ -2,9 +2,9 @@
 
 #include "reports/page/figure.hpp"
 #include "reports/page/monte_carlo_figures.hpp"
-#include "reports/run_table.hpp"
 #include "reports/page/timing_cdf.hpp"
 #include "reports/page/tuning_figure.hpp"
+#include "reports/run_table.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,9 +7,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/test_controllers.hpp"
 #include "bench/runner.hpp"
 #include "framework/sensor.hpp"
-#include "../common/test_controllers.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "bench/builtin_suites.hpp"
 #include "bench/builtins.hpp"
-#include "sim/simulate.hpp"
 #include "bench/suite.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench {
 namespace {

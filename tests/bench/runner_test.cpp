@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "../common/scratch_dir.hpp"
-#include "bench/runner.hpp"
 #include "../common/test_controllers.hpp"
+#include "bench/runner.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -6,10 +6,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/test_controllers.hpp"
+#include "bench/shard/merge.hpp"
 #include "bench/shard/shard.hpp"
 #include "core/config_error.hpp"
-#include "bench/shard/merge.hpp"
-#include "../common/test_controllers.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -7,8 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "../common/have_tool.hpp"
 #include "../common/ctrlbench_command.hpp"
+#include "../common/have_tool.hpp"
 #include "../common/scratch_dir.hpp"
 #include "results/report.hpp"
 

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/timing.hpp"
 #include "core/step_histogram.hpp"
+#include "sim/timing.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "core/config_error.hpp"
-#include "framework/registry.hpp"
 #include "core/text_checks.hpp"
+#include "framework/registry.hpp"
 
 namespace ctrlbench {
 namespace {

@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "compare/compare.hpp"
 #include "core/config_error.hpp"
 #include "core/json_file.hpp"
-#include "compare/compare.hpp"
 #include "metrics/metric_table.hpp"
 
 namespace {

@@ -10,10 +10,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/json_file.hpp"
 #include "compare/compare.hpp"
-#include "results/report.hpp"
+#include "core/json_file.hpp"
 #include "reports/summary.hpp"
+#include "results/report.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -7,10 +7,10 @@
 #include <exception>
 #include <string>
 
-#include "sim/simulate.hpp"
 #include "bench/suite.hpp"
 #include "core/config_error.hpp"
 #include "core/json_file.hpp"
+#include "sim/simulate.hpp"
 
 namespace {
 

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "bench/builtins.hpp"
-#include "metrics/metrics.hpp"
-#include "sim/simulate.hpp"
 #include "controllers/pid.hpp"
+#include "metrics/metrics.hpp"
 #include "references/waveforms.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench {
 namespace {

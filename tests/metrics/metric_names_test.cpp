@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/builtins.hpp"
-#include "metrics/metric_names.hpp"
+#include "metrics/metric_table.hpp"
 #include "sim/simulate.hpp"
 
 namespace ctrlbench {
@@ -29,12 +29,12 @@ TEST(MetricNames, AreExactlyTheKeysTheBuiltInReferencesRunsHave) {
     MetricsAccumulator m(metrics_config(*reference, sim.dt_s, step_count(sim, *reference)));
     simulate(*plant, *controller, *reference, sim, &m);
     for (const auto& [key, value] : m.finish()) {
-      EXPECT_TRUE(is_metric_name(key)) << key << " of " << name << " is missing from metric_names()";
+      EXPECT_TRUE(report::is_metric_name(key)) << key << " of " << name << " is missing from metric_names()";
       produced.insert(key);
     }
   }
-  for (const auto& name : metric_names()) EXPECT_TRUE(produced.count(name)) << name << " is produced by no reference";
-  EXPECT_FALSE(is_metric_name("rmse"));
+  for (const auto& name : report::metric_names()) EXPECT_TRUE(produced.count(name)) << name << " is produced by no reference";
+  EXPECT_FALSE(report::is_metric_name("rmse"));
 }
 
 }  // namespace

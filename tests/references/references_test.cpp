@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "references/builtin_references.hpp"
 #include "references/approach.hpp"
+#include "references/builtin_references.hpp"
 #include "references/waveforms.hpp"
 
 namespace ctrlbench {

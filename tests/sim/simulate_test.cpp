@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "bench/builtins.hpp"
-#include "sim/simulate.hpp"
 #include "controllers/open_loop.hpp"
 #include "references/waveforms.hpp"
+#include "sim/simulate.hpp"
 
 namespace ctrlbench {
 namespace {

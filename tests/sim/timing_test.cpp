@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/timing.hpp"
 #include "../common/test_controllers.hpp"
+#include "sim/timing.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -70,7 +70,7 @@ TEST(Timing, TheBudgetIsJudgedOnTheP999NotTheMedian) {
   const StepClock clock = StepClock::calibrate();
   SpikyController c;
   const Budget budget{1e4, 0.2};  // 20 µs: the median step is far inside, 2 % of steps far beyond
-  const TimingResult r = time_steps(c, NominalModel{}, 1e-8, numbered_inputs(5000), {5000, 100, 1}, budget, clock);
+  const Timing r = time_steps(c, NominalModel{}, 1e-8, numbered_inputs(5000), {5000, 100, 1}, budget, clock);
   ASSERT_LT(r.p50_ns, budget.ns());
   EXPECT_GE(r.p999_ns, 1e3 * kSpikeUs);
   EXPECT_FALSE(r.meets_budget);
@@ -86,7 +86,7 @@ TEST(Timing, QuantilesComeFromTheLeastDisturbedReplay) {
   const StepClock clock = StepClock::calibrate();
   for (int slow : {0, 2}) {
     OneSlowReplayController c(slow);
-    const TimingResult r = time_steps(c, NominalModel{}, 1e-8, numbered_inputs(5000), {5000, 100, 3}, Budget{}, clock);
+    const Timing r = time_steps(c, NominalModel{}, 1e-8, numbered_inputs(5000), {5000, 100, 3}, Budget{}, clock);
     EXPECT_EQ(r.repetitions, 3u);
     EXPECT_GE(r.p999_ns_worst_repetition, 1e3 * kSpikeUs) << "slow replay " << slow;
     EXPECT_LT(r.p999_ns, 1e3 * kSpikeUs) << "slow replay " << slow;
@@ -97,7 +97,7 @@ TEST(Timing, QuantilesComeFromTheLeastDisturbedReplay) {
 TEST(Timing, TheHistogramHoldsEveryTimedStepAndBracketsTheReportedQuantiles) {
   testing::SlowController c;
   const std::vector<Sample> inputs(3000, Sample{0.0, 1e-6, 0.0, 0.0, 0.0, 0.0});
-  const TimingResult r = time_steps(c, NominalModel{}, 1e-5, inputs, TimingConfig{2000, 100, 2}, Budget{}, StepClock::calibrate());
+  const Timing r = time_steps(c, NominalModel{}, 1e-5, inputs, TimingConfig{2000, 100, 2}, Budget{}, StepClock::calibrate());
   ASSERT_EQ(r.histogram.total(), r.samples);
   // The quantiles and the histogram come from the same replay: each quantile lies in the bin
   // whose upper edge the histogram gives for it.

@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "bench/builtins.hpp"
-#include "sim/simulate.hpp"
 #include "controllers/pid.hpp"
 #include "framework/sensor.hpp"
+#include "sim/simulate.hpp"
 #include "tune/tune_suite.hpp"
 
 namespace ctrlbench::tune {
