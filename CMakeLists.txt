@@ -109,8 +109,11 @@ target_link_libraries(ctrlbench_lib
 foreach(_layer IN LISTS CTRLBENCH_SHARED_LAYERS)
   target_link_libraries(ctrlbench_lib PRIVATE ctrlbench_${_layer})
 endforeach()
+# Built where it is installed relative to the executables (build/lib beside build/bench), so
+# that they find it through the same $ORIGIN RUNPATH in both trees (cmake/install.cmake).
 set_target_properties(ctrlbench_lib PROPERTIES OUTPUT_NAME ctrlbench EXPORT_NAME lib
-                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
 
 # What a plugin links: ctrlbench::sdk (it installs the headers of core/ and framework/ only).
 add_library(ctrlbench_sdk INTERFACE)

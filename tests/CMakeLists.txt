@@ -9,6 +9,11 @@ function(ctrlbench_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Every executable and shared library of the build: no RPATH/RUNPATH element that the dynamic
+# loader would resolve against the current directory.
+add_test(NAME Build.NoRunpathResolvesAgainstTheWorkingDirectory
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runpath_test.sh ${PROJECT_BINARY_DIR})
+
 add_subdirectory(core)
 add_subdirectory(plants)
 add_subdirectory(references)
