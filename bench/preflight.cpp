@@ -10,7 +10,6 @@ namespace ctrlbench {
 void check_run_targets(const RunTargets& t) {
   check_result_file(t.report, "-o");
   if (!t.traces_dir.empty()) check_result_directory(t.traces_dir, "--traces");
-  if (!t.html_dir.empty()) check_result_directory(t.html_dir, "--html");
   struct stat report {}, suite {};
   if (!t.suite_file.empty() && ::stat(t.report.c_str(), &report) == 0 && ::stat(t.suite_file.c_str(), &suite) == 0 &&
       report.st_dev == suite.st_dev && report.st_ino == suite.st_ino) {

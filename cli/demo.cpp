@@ -1,13 +1,12 @@
 // ctrlbench demo: the open-loop hysteresis loop of the paper's Figure 1.
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cli/subcommand.hpp"
-#include "core/config_error.hpp"
+#include "core/atomic_file.hpp"
 #include "sim/hysteresis_loop.hpp"
 
 namespace ctrlbench::cli {
@@ -21,6 +20,7 @@ struct DemoArgs {
 };
 
 int run_demo(const Registries& reg, const DemoArgs& args) {
+  if (args.csv != "-") check_result_file(args.csv, "--csv");  // before anything is simulated
   auto plant = reg.plants.create(args.plant, nullptr);
   std::cerr << "demo: open-loop 1 Hz input 0.." << args.amplitude_v << " V into " << args.plant
             << " at dt = " << args.dt_s << " s (integrator " << plant->plant().integrator() << ")\n";
@@ -30,11 +30,9 @@ int run_demo(const Registries& reg, const DemoArgs& args) {
   if (args.csv == "-") {
     loop.trace.write_csv(std::cout, loop.last_period_begin);
   } else {
-    const std::filesystem::path path(args.csv);
-    if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-    std::ofstream os(path);
-    if (!os) throw ConfigError("--csv: cannot write " + args.csv);
+    std::ostringstream os;
     loop.trace.write_csv(os, loop.last_period_begin);
+    write_file_atomically(args.csv, os.str());  // never through a planted symlink, never half a file
     std::cout << "hysteresis loop (Figure 1), last period: "
               << loop.trace.size() - loop.last_period_begin << " rows in " << args.csv << "\n";
   }

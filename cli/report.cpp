@@ -8,6 +8,7 @@
 #include "cli/inputs.hpp"
 #include "cli/subcommand.hpp"
 #include "reports/page/html_job.hpp"
+#include "reports/page/html_report.hpp"
 
 namespace ctrlbench::cli {
 
@@ -22,6 +23,7 @@ void add_report(CLI::App& sub, CliState& state) {
   add_plugin_option(sub, state);
   on_parsed(sub, state, [args](const Registries& reg) {
     const report::Report r = read_report_or_fail(args->in);
+    report::check_page_directory(args->out, "--out");  // as run checks --html: before anything is simulated
     Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
     try {
       render_html(r, reg, args->out, "", progress);

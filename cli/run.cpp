@@ -15,6 +15,7 @@
 #include "core/run_guard.hpp"
 #include "core/scratch.hpp"
 #include "reports/page/html_job.hpp"
+#include "reports/page/html_report.hpp"
 #include "reports/summary.hpp"
 
 namespace ctrlbench::cli {
@@ -39,7 +40,8 @@ int run_command(const Registries& reg, RunArgs args) {
   Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
   std::cerr << "suite " << suite.name << " (" << suite.source << "), dt = " << suite.sim.dt_s << " s"
             << (args.options.full ? ", full length" : "") << "\n";
-  // Without --traces, the page's traces are temporary.
+  // Without --traces, the page's traces are temporary, in a directory of the run's own made
+  // below; until then this name stands for it in the estimates.
   const bool page_traces = !args.html.empty() && args.options.traces_dir.empty();
   if (page_traces) args.options.traces_dir = (std::filesystem::path(args.html) / ".traces").string();
   if (!args.shard.empty() && !args.html.empty()) {
@@ -49,7 +51,8 @@ int run_command(const Registries& reg, RunArgs args) {
     write_shard_plan(std::cout, suite, reg, args.options, args.list_shards);
     return 0;
   }
-  check_run_targets({args.out, page_traces ? "" : args.options.traces_dir, args.html, suite.source});
+  check_run_targets({args.out, page_traces ? "" : args.options.traces_dir, suite.source});
+  if (!args.html.empty()) report::check_page_directory(args.html, "--html");
   const RunEstimate estimate = estimate_run(
       suite, args.shard.empty() ? expand_cases(suite, args.options.filter)
                                 : select_shard(suite, reg, args.options, parse_shard_spec(args.shard)).cases,
@@ -65,7 +68,11 @@ int run_command(const Registries& reg, RunArgs args) {
                              "rerun with --isolate: each case then runs in its own process, one that crashes ends "
                              "as crashed and the suite goes on.");
   std::optional<ScratchPath> page_scratch;  // removed on every way out, an interrupt included
-  if (page_traces) page_scratch.emplace(args.options.traces_dir);
+  if (page_traces) {
+    // By mkdtemp: a .traces of the user's would be written into, through a symlink, and removed.
+    page_scratch.emplace(make_scratch_directory(args.html, ".traces"));
+    args.options.traces_dir = page_scratch->path().string();
+  }
   const report::Report r = args.shard.empty() ? run_suite(suite, reg, args.options, progress)
                                               : run_shard(suite, reg, args.options, parse_shard_spec(args.shard), progress);
   report::write_atomically(r, args.out);

@@ -14,7 +14,8 @@
 namespace ctrlbench {
 
 /// A file or directory removed (recursively) when this goes out of scope, unless released,
-/// and by the interrupt thread while it is registered.
+/// and by the interrupt thread while it is registered. Own only a path this process created
+/// under a fresh name (mkstemp, make_scratch_directory): a fixed name may be the user's.
 class ScratchPath {
  public:
   explicit ScratchPath(std::filesystem::path path);

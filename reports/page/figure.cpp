@@ -19,6 +19,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/atomic_file.hpp"
 #include "core/scratch.hpp"
 
 extern char** environ;
@@ -70,6 +71,8 @@ std::string style(const Series& s) {
   return "with lines lw " + width;
 }
 
+// The data and the script go to the figure's private directory (mkdtemp, mode 0700), where
+// nothing can have been planted: plain streams suffice there.
 void write_data(const fs::path& file, const Series& s) {
   if (s.x.size() != s.y.size()) throw std::invalid_argument("figure: series \"" + s.title + "\": x and y differ in length");
   std::ofstream os(file);
@@ -214,8 +217,11 @@ void draw_svg(const Figure& f, const fs::path& svg, double timeout_s) {
     if (!os) throw std::runtime_error("figure: cannot write the gnuplot script in " + dir.path().string());
   }
   run_gnuplot(dir.path(), timeout_s);
-  // Within one directory's file system: the figure appears whole or not at all.
-  fs::rename(dir.path() / kOutput, svg);
+  // Through the result-file writer: the figure appears whole or not at all, and a symlink or
+  // a directory planted at its name is refused, not followed or replaced.
+  const std::string text = read_text(dir.path() / kOutput);
+  if (text.empty()) throw std::runtime_error("gnuplot wrote no figure: " + read_text(dir.path() / kLog));
+  write_file_atomically(svg, text);
 }
 
 }  // namespace ctrlbench::report

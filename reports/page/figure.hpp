@@ -9,7 +9,8 @@
 ///  - data files and the output have fixed names in a private working directory, created
 ///    with mkdtemp beside the target; the target's name never appears in the script;
 ///  - gnuplot runs through posix_spawnp with an argument vector, no shell, and the SVG is
-///    renamed onto the target once it is complete.
+///    written onto the target once it is complete, by core/atomic_file.hpp (atomically, never
+///    through a symlink).
 
 #include <filesystem>
 #include <optional>
@@ -54,7 +55,8 @@ inline constexpr double kGnuplotTimeoutS = 60;
 /// Draws `f` as an SVG at `svg` (written atomically). Throws std::runtime_error when gnuplot
 /// is missing, fails (its messages are quoted) or runs past `timeout_s` (it is killed, with
 /// its process group), std::invalid_argument for a colour that is not "#RRGGBB" or series
-/// whose x and y differ in length.
+/// whose x and y differ in length, ConfigError when `svg` exists and is not a regular file
+/// (a symlink, a directory).
 void draw_svg(const Figure& f, const std::filesystem::path& svg, double timeout_s = kGnuplotTimeoutS);
 
 /// `text` as a gnuplot double-quoted string whose characters are all in a fixed safe set

@@ -12,9 +12,11 @@
 
 namespace ctrlbench {
 
-/// Writes `out_dir/index.html`. Traces come from `traces_dir` when given (the run wrote them);
-/// otherwise the report's suite is simulated again, without timing, into a temporary
-/// directory: results are deterministic, so the traces are the report's.
+/// Writes `out_dir/index.html` (report::write_html_report). Traces come from `traces_dir` when
+/// given (the run wrote them); otherwise the report's suite is simulated again, without
+/// timing, into a temporary directory (`out_dir/.traces.XXXXXX`, removed when the page is
+/// drawn): results are deterministic, so the traces are the report's. `out_dir` must exist
+/// (report::check_page_directory).
 void render_html(const report::Report& r, const Registries& registries, const std::filesystem::path& out_dir,
                  const std::string& traces_dir, Progress& progress);
 

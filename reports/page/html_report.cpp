@@ -1,5 +1,6 @@
 #include "reports/page/html_report.hpp"
 
+#include "core/atomic_file.hpp"
 #include "reports/page/figure.hpp"
 #include "reports/page/monte_carlo_figures.hpp"
 #include "reports/page/timing_cdf.hpp"
@@ -202,9 +203,16 @@ void write_monte_carlo(const Report& r, const std::vector<const Run*>& runs, Col
 // band it is, not as one of its two values.
 int plot_stride(long long rows) { return static_cast<int>(std::max(1LL, rows / 2000) | 1); }
 
+void check_page_directory(const fs::path& out_dir, const std::string& option) {
+  check_result_directory(out_dir, option);
+  // The page's own names inside it: a symlinked fig/ would take every figure elsewhere.
+  check_result_directory(out_dir / "fig", option);
+  check_result_file(out_dir / "index.html", option);
+}
+
 void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& out_dir) {
+  check_page_directory(out_dir, "writing");  // again: a long run may have ended long after its check
   const fs::path fig = out_dir / "fig";
-  fs::create_directories(fig);
   // Colours by controller label, in order of first appearance.
   std::map<std::string, std::string> colour;
   auto colour_of = [&](const std::string& controller) {
@@ -372,7 +380,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
   body << "<section><h2>Context</h2><pre>" << html_escape(r.context.dump(2)) << "</pre><h2>Suite as run</h2><pre>"
        << html_escape(r.suite.dump(2)) << "</pre></section>\n";
 
-  std::ofstream os(out_dir / "index.html");
+  std::ostringstream os;
   os << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ctrlbench report</title>\n<style>\n"
      << "body{font-family:Helvetica,Arial,sans-serif;margin:2em;max-width:1100px;color:#222}\n"
      << "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}\n"
@@ -385,7 +393,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
      << "  const imgs = [...document.images];\n  const bad = imgs.filter(i => !i.complete || i.naturalWidth === 0).length;\n"
      << "  document.title = 'ctrlbench report: ' + imgs.length + ' figures, ' + bad + ' not decoded';\n});\n</script>\n"
      << "</body></html>\n";
-  if (!os) throw std::runtime_error("cannot write " + (out_dir / "index.html").string());
+  write_file_atomically(out_dir / "index.html", os.str());
 }
 
 }  // namespace ctrlbench::report

@@ -21,8 +21,15 @@ struct HtmlInputs {
   std::vector<std::pair<std::string, std::filesystem::path>> hysteresis;
 };
 
-/// Writes `out_dir/index.html` and `out_dir/fig/*.svg`. Throws std::runtime_error when gnuplot
-/// is missing or fails.
+/// Throws ConfigError (naming `option`, the path and the cause) unless the page can be written
+/// in `out_dir`: it and `out_dir/fig` are directories (created when absent), neither a
+/// symlink, and `out_dir/index.html` is absent or a regular file (core/atomic_file.hpp). What
+/// `run --html` and `report --out` check before anything is simulated.
+void check_page_directory(const std::filesystem::path& out_dir, const std::string& option);
+
+/// Writes `out_dir/index.html` and `out_dir/fig/*.svg`, each atomically and never through a
+/// symlink (checked as above first). Throws std::runtime_error when gnuplot is missing or
+/// fails, ConfigError for a target that is not a regular file.
 void write_html_report(const Report& r, const HtmlInputs& in, const std::filesystem::path& out_dir);
 
 /// Plot points a trace of `rows` rows keeps: every `stride`-th row, about 2000 of them; odd.

@@ -27,6 +27,7 @@ namespace ctrlbench::testing {
 namespace {
 
 using ::testing::AllOf;
+using ::testing::AnyOf;
 using ::testing::HasSubstr;
 using ::testing::Not;
 namespace fs = std::filesystem;
@@ -94,6 +95,16 @@ std::string read_all(const fs::path& p) {
 }
 
 bool have_gnuplot() { return ctrlbench::testing::have_tool("gnuplot"); }
+
+// The directory the page's traces are written to while it is made (.traces.XXXXXX in it), or
+// an empty path when there is none.
+fs::path traces_scratch(const fs::path& page) {
+  std::error_code none;
+  for (auto it = fs::directory_iterator(page, none); it != fs::directory_iterator(); it.increment(none)) {
+    if (it->path().filename().string().rfind(".traces", 0) == 0) return it->path();
+  }
+  return {};
+}
 
 TEST_F(Hostile, ANewlineInAnyNameOrLabelIsRefusedBeforeAnythingRuns) {
   const std::string payload = R"(p\nsystem(\"touch pwned\")\n#)";
@@ -196,6 +207,122 @@ TEST_F(Hostile, TheReportIsNeverWrittenThroughASymlinkOrOverADevice) {
   EXPECT_EQ(full.code, 2) << full.output;
   EXPECT_THAT(full.output, HasSubstr("/dev/full: exists and is not a regular file"));
   EXPECT_TRUE(fs::is_character_file("/dev/full"));
+}
+
+// A symlink planted where the page writes (report --out DIR, run --html DIR) and pointing
+// outside DIR: refused, or, for .traces, not the page's to use; nothing outside is written.
+TEST_F(Hostile, APageIsNeverWrittenThroughASymlinkPlantedInItsDirectory) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
+  write("q.json", quick_suite());
+  ASSERT_EQ(in_dir("run q.json --no-timing -o report.json").code, 0);
+  struct Planted {
+    const char* link;
+    bool to_directory;
+    const char* refusal;  // empty: the link is left alone, the page written beside it
+  };
+  const Planted planted[] = {
+      {"index.html", false, "page/index.html: is a symbolic link; refusing to write through it"},
+      {"fig", true, "page/fig: is a symbolic link; refusing to write through it"},
+      {"fig/step_1um_y.svg", false, "page/fig/step_1um_y.svg: is a symbolic link; refusing to write through it"},
+      {".traces", true, ""},
+  };
+  for (const char* command : {"report report.json --out page", "run q.json --no-timing -o r2.json --html page"}) {
+    for (const Planted& p : planted) {
+      const std::string where = std::string(command) + ", " + p.link;
+      fs::remove_all(dir_ / "page");
+      fs::remove_all(dir_ / "outside");
+      fs::create_directories(dir_ / "outside");
+      write("outside/victim", "precious");
+      fs::create_directories((dir_ / "page" / p.link).parent_path());
+      fs::create_symlink(p.to_directory ? dir_ / "outside" : dir_ / "outside/victim", dir_ / "page" / p.link);
+      const CommandResult r = in_dir(command);
+      if (*p.refusal) {
+        EXPECT_EQ(r.code, 2) << where << r.output;
+        EXPECT_THAT(r.output, HasSubstr(p.refusal)) << where;
+      } else {
+        EXPECT_EQ(r.code, 0) << where << r.output;
+        EXPECT_TRUE(fs::exists(dir_ / "page/index.html")) << where;
+      }
+      EXPECT_TRUE(fs::is_symlink(dir_ / "page" / p.link)) << where;
+      EXPECT_EQ(read_all(dir_ / "outside/victim"), "precious") << where;
+      for (const auto& e : fs::directory_iterator(dir_ / "outside")) {
+        EXPECT_EQ(e.path().filename().string(), "victim") << where << ": written outside the page: " << e.path();
+      }
+    }
+  }
+}
+
+// A directory or file of the user's that has a name the page uses (an existing .traces, a
+// --traces directory's hysteresis_<plant>.csv) is neither removed nor replaced, and what
+// the page made for itself is gone when it is drawn.
+TEST_F(Hostile, APageRemovesNothingItDidNotCreate) {
+  if (!have_gnuplot()) GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
+  write("q.json", quick_suite());
+  ASSERT_EQ(in_dir("run q.json --no-timing -o report.json").code, 0);
+  for (const char* command : {"report report.json --out page", "run q.json --no-timing -o r2.json --html page",
+                              "run q.json --no-timing -o r2.json --traces traces --html page"}) {
+    fs::remove_all(dir_ / "page");
+    fs::remove_all(dir_ / "traces");
+    fs::create_directories(dir_ / "page/.traces");
+    fs::create_directories(dir_ / "traces");
+    write("page/.traces/mine.csv", "mine");
+    write("traces/hysteresis_li2014.csv", "mine");
+    const CommandResult r = in_dir(command);
+    ASSERT_EQ(r.code, 0) << command << r.output;
+    EXPECT_EQ(read_all(dir_ / "page/.traces/mine.csv"), "mine") << command;
+    EXPECT_EQ(read_all(dir_ / "traces/hysteresis_li2014.csv"), "mine") << command;
+    for (const auto& e : fs::directory_iterator(dir_ / "page")) {
+      EXPECT_THAT(e.path().filename().string(), AnyOf("index.html", "fig", ".traces")) << command;
+    }
+    for (const auto& e : fs::directory_iterator(dir_ / "page/fig")) {
+      EXPECT_EQ(e.path().extension().string(), ".svg") << command << ": left behind: " << e.path();
+    }
+  }
+}
+
+// report --out is checked as run --html is, before anything is simulated.
+TEST_F(Hostile, ReportRefusesAnOutputDirectoryThatRunWouldRefuse) {
+  write("q.json", quick_suite());
+  ASSERT_EQ(in_dir("run q.json --no-timing -o report.json").code, 0);
+  write("a_file", "x");
+  fs::create_directories(dir_ / "elsewhere");
+  fs::create_directory_symlink(dir_ / "elsewhere", dir_ / "link");
+  fs::create_directories(dir_ / "fig_a_file");
+  write("fig_a_file/fig", "x");
+  const std::string cases[][2] = {
+      {"a_file", "a_file: exists and is not a directory"},
+      {"a_file/page", "a_file/page: cannot create the directory: Not a directory"},
+      {"link", "link: is a symbolic link; refusing to write through it"},
+      {"fig_a_file", "fig_a_file/fig: exists and is not a directory"},
+  };
+  for (const auto& [out, message] : cases) {
+    for (const auto& [command, option] : {std::pair{"report report.json --out ", "--out "},
+                                          std::pair{"run q.json --no-timing -o r2.json --html ", "--html "}}) {
+      const CommandResult r = in_dir(command + out);
+      EXPECT_EQ(r.code, 2) << command << out << r.output;
+      EXPECT_THAT(r.output, HasSubstr(option + message)) << command << out;
+      EXPECT_THAT(r.output, Not(HasSubstr("simulating"))) << command << out;
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(dir_ / "elsewhere"));
+}
+
+TEST_F(Hostile, TheDemosCsvIsNeverWrittenThroughASymlinkOrOverADevice) {
+  write("victim", "precious");
+  fs::create_symlink(dir_ / "victim", dir_ / "loop.csv");
+  const std::string refused[][2] = {
+      {"loop.csv", "--csv loop.csv: is a symbolic link; refusing to write through it"},
+      {"/dev/full", "--csv /dev/full: exists and is not a regular file"},
+  };
+  for (const auto& [csv, message] : refused) {
+    const CommandResult r = in_dir("demo --dt 1e-5 --csv " + csv);
+    EXPECT_EQ(r.code, 2) << csv << r.output;
+    EXPECT_THAT(r.output, HasSubstr(message)) << csv;
+  }
+  EXPECT_EQ(read_all(dir_ / "victim"), "precious");
+  const CommandResult ok = in_dir("demo --dt 1e-5 --csv sub/loop.csv");
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  EXPECT_EQ(read_all(dir_ / "sub/loop.csv").rfind("t_s,r_m,y_m,e_m,u_v\n", 0), 0u);
 }
 
 TEST_F(Hostile, TargetsThatCannotBeWrittenAreRefusedBeforeAnythingIsSimulated) {
@@ -337,10 +464,11 @@ TEST_F(Hostile, AnInterruptRemovesScratchKillsTheCasesProcessAndKeepsTheOldRepor
     } reaper{pid};
     pid_t child = 0;
     // The second case's child: the first (pid) has written its trace, the looping one hangs.
-    ASSERT_TRUE(eventually([&] { return fs::exists(dir_ / "page/.traces/pid__li2014__step_1um.csv") &&
-                                        read_all(dir_ / "out.txt").find("pid/li2014/step_1um") != std::string::npos &&
-                                        (child = live_child_of(pid)) != 0; }, 60))
-        << read_all(dir_ / "out.txt");
+    ASSERT_TRUE(eventually([&] {
+      const fs::path traces = traces_scratch(dir_ / "page");
+      return !traces.empty() && fs::exists(traces / "pid__li2014__step_1um.csv") &&
+             read_all(dir_ / "out.txt").find("pid/li2014/step_1um") != std::string::npos && (child = live_child_of(pid)) != 0;
+    }, 60)) << read_all(dir_ / "out.txt");
     ::kill(pid, sig);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -348,7 +476,7 @@ TEST_F(Hostile, AnInterruptRemovesScratchKillsTheCasesProcessAndKeepsTheOldRepor
     if (code > 0) {
       ASSERT_TRUE(WIFEXITED(status)) << sig;
       EXPECT_EQ(WEXITSTATUS(status), code) << read_all(dir_ / "out.txt");
-      EXPECT_FALSE(fs::exists(dir_ / "page/.traces")) << sig;
+      EXPECT_EQ(traces_scratch(dir_ / "page").string(), "") << sig;
     } else {
       EXPECT_TRUE(WIFSIGNALED(status));
     }

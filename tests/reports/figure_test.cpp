@@ -122,6 +122,34 @@ TEST_F(FigureTest, AFailingGnuplotLeavesNoTargetAndNoScratch) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
+// The SVG goes through the result-file writer: a symlink planted at the target is refused
+// (not followed, not replaced), and so is a directory of that name, whose content survives.
+TEST_F(FigureTest, NeverWritesThroughASymlinkNorOverADirectory) {
+  if (!ctrlbench::testing::have_tool("gnuplot")) GTEST_SKIP() << "gnuplot is not installed";
+  std::ofstream(dir_ / "victim") << "precious";
+  fs::create_symlink(dir_ / "victim", dir_ / "x.svg");
+  fs::create_directory(dir_ / "d.svg");
+  std::ofstream(dir_ / "d.svg/mine") << "mine";
+  Figure f;
+  f.series.push_back({"a", "#000000", Series::Style::line, 1.5, {0.0, 1.0}, {0.0, 1.0}});
+  auto error_of = [&](const fs::path& svg) {
+    try {
+      draw_svg(f, svg);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(error_of(dir_ / "x.svg"), HasSubstr("x.svg: is a symbolic link; refusing to write through it"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "x.svg"));
+  EXPECT_EQ(read(dir_ / "victim"), "precious");
+  EXPECT_THAT(error_of(dir_ / "d.svg"), HasSubstr("d.svg: exists and is not a regular file (a directory)"));
+  EXPECT_EQ(read(dir_ / "d.svg/mine"), "mine");
+  std::size_t entries = 0;
+  for (auto it = fs::directory_iterator(dir_); it != fs::directory_iterator(); ++it) ++entries;
+  EXPECT_EQ(entries, 3u);  // victim, x.svg, d.svg: no scratch left
+}
+
 // A gnuplot that hangs (here a stand-in first on PATH that sleeps and keeps a child) is killed
 // with its process group at the timeout, and leaves nothing behind.
 TEST_F(FigureTest, AGnuplotThatHangsIsKilledAtTheTimeoutWithItsChildren) {
