@@ -52,7 +52,7 @@ void add_compare(CLI::App& sub, CliState& state) {
   sub.add_option("base", args->base, "the baseline report")->required();
   sub.add_option("new", args->next, "the report to judge")->required();
   sub.add_option("--policy", args->policy, "policy JSON: per metric (glob) a direction and tolerances "
-                                           "(README: Comparing reports); default: the built-in policy");
+                                           "(docs/cli.md, compare); default: the built-in policy");
   sub.add_option("--format", args->format, "text | md (a pull-request comment) | json")
       ->check(CLI::IsMember({"text", "md", "json"}))
       ->capture_default_str();

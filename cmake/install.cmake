@@ -20,7 +20,7 @@ set(CTRLBENCH_EXE_RPATH_PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIB
     INSTALL_RPATH_USE_LINK_PATH ON)
 install(TARGETS ctrlbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(ctrlbench PROPERTIES ${CTRLBENCH_EXE_RPATH_PROPERTIES})
-# The microbenchmarks, which the README tells plugin authors to run with --plugin.
+# The microbenchmarks, which docs/plugins.md tells plugin authors to run with --plugin.
 if(TARGET ctrlbench_microbench)
   install(TARGETS ctrlbench_microbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   set_target_properties(ctrlbench_microbench PROPERTIES ${CTRLBENCH_EXE_RPATH_PROPERTIES})

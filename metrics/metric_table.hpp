@@ -31,11 +31,11 @@ struct MetricInfo {
   const char* header;            ///< column heading in the summary and HTML tables
   double scale;                  ///< value × scale is what the tables show (m → nm: 1e9)
   const char* format;            ///< printf format of the scaled value
-  std::string_view description;  ///< one line for --help and the README
+  std::string_view description;  ///< one line for --help and docs/suites.md
   Origin origin;
 };
 
-/// Every metric, in the order the README lists them.
+/// Every metric, in the order docs/suites.md lists them.
 std::span<const MetricInfo> metric_table();
 /// The entry for `name`, or nullptr when the table does not know it.
 const MetricInfo* find_metric(std::string_view name);

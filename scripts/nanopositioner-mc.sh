@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The Monte Carlo figures of README.md: suites/nanopositioner.json (the tuned gains, its seeds
-# and cases) with an uncertainty block of SAMPLES (default 200) samples, run on THREADS
+# The Monte Carlo figures of docs/monte-carlo.md: suites/nanopositioner.json (the tuned gains,
+# its seeds and cases) with an uncertainty block of SAMPLES (default 200) samples, run on THREADS
 # (default 2) threads into OUT (default reports/nanopositioner_mc.json). Prints the wall time,
 # each controller's scan RMS on the 50 Hz scan as mean and 95 % interval with its failure rate,
 # and the win rates between the controllers there. Needs jq (Debian: apt-get install jq).
 #
-# The draws are those of README's cluster figures: a0 = omega^2 normal with 5 % sigma, the
-# piezo gain k uniform within 10 %, the hysteresis (Bouc-Wen alpha) uniform within 20 %.
+# The draws are those of the cluster figures of docs/cluster.md: a0 = omega^2 normal with
+# 5 % sigma, the piezo gain k uniform within 10 %, the hysteresis (Bouc-Wen alpha) uniform
+# within 20 %.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$root/build}

@@ -4,7 +4,7 @@
 # docs/nanopositioner.md and the tuning block): every controller tuned by ctrlbench tune with
 # the same algorithm, seed, budget, cost and constraints. The tuned parameters are the same
 # whatever THREADS is; the records' wall times are not. Commit the result with the change
-# that causes it, and refresh the tables of README.md and docs/nanopositioner.md.
+# that causes it, and refresh the tables of docs/tuning.md and docs/nanopositioner.md.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${BUILD_DIR:-$root/build}

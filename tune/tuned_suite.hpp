@@ -11,7 +11,7 @@
 
 namespace ctrlbench::tune {
 
-/// The record of one controller's tuning (README: Tuning): algorithm, stages, seed, budget,
+/// The record of one controller's tuning (docs/tuning.md): algorithm, stages, seed, budget,
 /// evaluations, training cases, threads and wall time, the start's and the result's cost and
 /// constraint values, and the best-so-far curve as [evaluation, cost] pairs.
 nlohmann::json tuning_record(const TuningBlock& block, const ControllerOutcome& outcome, unsigned threads);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# One shard of a ctrlbench suite per task of a Slurm job array (README.md: On a cluster).
+# One shard of a ctrlbench suite per task of a Slurm job array (docs/cluster.md).
 #
 #   sbatch --array=0-N-1 scripts/slurm/ctrlbench.sbatch SUITE OUTDIR [RUN OPTIONS...]
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Merges the shards of a ctrlbench.sbatch job array into one report (README.md: On a cluster).
+# Merges the shards of a ctrlbench.sbatch job array into one report (docs/cluster.md).
 #
 #   sbatch --dependency=afterok:ARRAY_JOB_ID scripts/slurm/merge.sbatch OUTDIR N REPORT
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The GNU parallel recipe of README.md: 4 shards as 4 local jobs, 2 at a time, then merge,
+# The GNU parallel recipe of docs/cluster.md: 4 shards as 4 local jobs, 2 at a time, then merge,
 # give the report of one process, bit for bit in results. Skipped (exit 77) where GNU parallel
 # is missing (scripts/setup.sh --test-tools installs it).
 set -euo pipefail
@@ -10,7 +10,7 @@ command -v parallel >/dev/null || skip "GNU parallel is missing (Debian parallel
 
 recipe_single_run
 mkdir -p "$work/shards"
-# The README's line; -q keeps every argument as it is (no shell in between).
+# The line of docs/cluster.md; -q keeps every argument as it is (no shell in between).
 parallel -q --will-cite --jobs 2 --halt now,fail=1 "$ctrlbench" run "$suite" --shard {}/"$shards" --threads 1 \
   -o "$work/shards/shard-{}-of-$shards.json" ::: $(seq 0 $((shards - 1))) </dev/null >"$work/parallel.txt"
 "$ctrlbench" merge "$work"/shards/shard-{0,1,2,3}-of-"$shards".json -o "$work/merged.json"

@@ -18,7 +18,7 @@ recipe_single_run
 local_slurm_start "$work/slurm" || { tail -n 20 "$work"/slurm/log/*; exit 1; }
 echo "local Slurm up in $((SECONDS - t0)) s (SLURM_CONF in a temporary directory)"
 
-# The two commands of the README, with the test's output files.
+# The two commands of docs/cluster.md, with the test's output files.
 export CTRLBENCH=$ctrlbench
 array=$(sbatch --parsable --chdir="$work" --output="$work/shard-%a.log" --array=0-$((shards - 1)) \
   "$src/scripts/slurm/ctrlbench.sbatch" "$suite" "$work/shards")
