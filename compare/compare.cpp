@@ -39,16 +39,16 @@ void diff_params(const Run& b, const Run& n, std::vector<ParamChange>& out) {
   const std::pair<const char*, const std::string Run::*> names[] = {
       {"controller", &Run::controller}, {"plant", &Run::plant}, {"reference", &Run::reference}};
   for (const auto& [what, member] : names) {
-    if (b.*member != n.*member) out.push_back({b.id, what, b.*member, n.*member});
+    if (b.*member != n.*member) out.push_back({.id = b.id, .param = what, .base = b.*member, .next = n.*member});
   }
   const auto pb = flat_params(b.params), pn = flat_params(n.params);
   for (const auto& [name, value] : pb) {
     const auto it = pn.find(name);
-    if (it == pn.end()) out.push_back({b.id, name, value, "-"});
-    else if (it->second != value) out.push_back({b.id, name, value, it->second});
+    if (it == pn.end()) out.push_back({.id = b.id, .param = name, .base = value, .next = "-"});
+    else if (it->second != value) out.push_back({.id = b.id, .param = name, .base = value, .next = it->second});
   }
   for (const auto& [name, value] : pn) {
-    if (!pb.count(name)) out.push_back({b.id, name, "-", value});
+    if (!pb.count(name)) out.push_back({.id = b.id, .param = name, .base = "-", .next = value});
   }
 }
 
@@ -60,31 +60,27 @@ Rule rule(std::string metric, Direction d, double abs_tol = 0.0) {
   return r;
 }
 
-double mean(const std::vector<double>& v) {
-  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+// A value as its direction judges it: a signed error counts by its size.
+double judged_value(double x, Direction d) { return d == Direction::abs_lower ? std::abs(x) : x; }
+
+// The one place that says which way is worse. `delta` is new − base of the judged values
+// (judged_value: |x| for abs_lower); for two_sided any move is.
+bool worse(Direction d, double delta) {
+  switch (d) {
+    case Direction::higher: return delta < 0;
+    case Direction::two_sided: return true;
+    default: return delta > 0;  // lower, abs_lower
+  }
 }
 
-// Instruction counts are exact for one binary: no statistics, a relative tolerance (the
-// "instructions" rule, +2 % by default). Judged where both reports measured them; the host
-// does not matter (the count is the binary's, not the machine's).
-void judge_instructions(const Run& b, double next, double base, const char* what, const Policy& policy,
-                        Comparison& c) {
-  if (base <= 0) return;
-  const Rule* rule = policy.rule_for("instructions");
-  if (!rule || rule->direction == Direction::ignore) return;
-  if (next <= 0) {
-    c.problems.push_back(b.id + ": instructions per step (" + what + ") is in the base, not measured in the new report");
-    return;
-  }
-  if (std::abs(next - base) <= std::max(rule->abs_tol, rule->rel_tol * base)) return;
-  Change ch{b.id, std::string("instructions per step (") + what + ")", base, next, next / base, 0, 1, "",
-            "instructions"};
-  if (rule->direction == Direction::informational) {
-    ch.verdict = "changed";
-  } else {
-    ch.verdict = next > base ? "regressed" : "improved";
-  }
-  c.changes.push_back(ch);
+// The verdict on a move beyond tolerance: an informational metric's is listed, never judged.
+Verdict verdict_of(Direction d, double delta) {
+  if (d == Direction::informational) return Verdict::changed;
+  return worse(d, delta) ? Verdict::regressed : Verdict::improved;
+}
+
+double mean(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
 // Sample i of both sets is the same plant and noise: the same uncertainty seed and count
@@ -101,7 +97,7 @@ double sample_value(const SampleSet& s, const std::vector<double>* values, std::
   if (!values) return s.status[i] != "ok" ? 1.0 : 0.0;
   const double x = (*values)[i];
   if (s.status[i] != "ok" || !std::isfinite(x)) return kNaN;
-  return d == Direction::abs_lower ? std::abs(x) : x;
+  return judged_value(x, d);
 }
 
 // The shift interval's alpha: the rule's, kept where Student's t quantile is defined and the
@@ -146,14 +142,53 @@ std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, bool paired
   return shift;
 }
 
-// Whether next is worse than base by `rule`'s direction (values already |x| for abs_lower).
-bool worse(const Rule& rule, double base, double next) {
-  switch (rule.direction) {
-    case Direction::lower: return next > base;
-    case Direction::higher: return next < base;
-    case Direction::abs_lower: return std::abs(next) > std::abs(base);
-    default: return true;  // two_sided: any change
+// Instruction counts are exact for one binary: no statistics, a relative tolerance (the
+// "instructions" rule, +2 % by default). Judged where both reports measured them; the host
+// does not matter (the count is the binary's, not the machine's). More is worse whatever the
+// rule's direction: a rule may only make the counts informational or ignore them.
+void judge_instructions(const Run& b, double next, double base, const char* what, const Policy& policy,
+                        Comparison& c) {
+  if (base <= 0) return;
+  const Rule* rule = policy.rule_for("instructions");
+  if (!rule || rule->direction == Direction::ignore) return;
+  if (next <= 0) {
+    c.problems.push_back(b.id + ": instructions per step (" + what + ") is in the base, not measured in the new report");
+    return;
   }
+  if (std::abs(next - base) <= std::max(rule->abs_tol, rule->rel_tol * base)) return;
+  const Direction d = rule->direction == Direction::informational ? Direction::informational : Direction::lower;
+  c.changes.push_back({.id = b.id,
+                       .metric = std::string("instructions per step (") + what + ")",
+                       .verdict = verdict_of(d, next - base),
+                       .kind = Kind::instructions,
+                       .base = base,
+                       .next = next,
+                       .ratio = next / base});
+}
+
+// A base run missing from the new report or a problem: what the gate could not judge.
+bool cannot_judge(const Comparison& c) { return !c.missing.empty() || !c.problems.empty(); }
+
+// The kinds with a regression, in the order the alarms name them.
+std::vector<Kind> regressed_kinds(const Comparison& c) {
+  std::vector<Kind> out;
+  for (const Kind kind : {Kind::accuracy, Kind::wall_time, Kind::instructions}) {
+    if (std::any_of(c.changes.begin(), c.changes.end(),
+                    [kind](const Change& ch) { return ch.verdict == Verdict::regressed && ch.kind == kind; })) {
+      out.push_back(kind);
+    }
+  }
+  return out;
+}
+
+// How the REGRESSED line names an alarm: which test fired, and whether it is exact.
+std::string_view alarm_words(Kind k) {
+  switch (k) {
+    case Kind::wall_time: return "wall time (statistical test)";
+    case Kind::instructions: return "instruction count (exact)";
+    case Kind::accuracy: break;
+  }
+  return "accuracy";
 }
 
 }  // namespace
@@ -216,20 +251,42 @@ const Rule* Policy::rule_for(const std::string& metric) const {
   return nullptr;
 }
 
+std::string_view to_string(Verdict v) {
+  switch (v) {
+    case Verdict::regressed: return "regressed";
+    case Verdict::improved: return "improved";
+    case Verdict::changed: return "changed";
+  }
+  return "?";
+}
+
+std::string_view to_string(Kind k) {
+  switch (k) {
+    case Kind::accuracy: return "accuracy";
+    case Kind::wall_time: return "wall_time";
+    case Kind::instructions: return "instructions";
+  }
+  return "?";
+}
+
+std::string_view to_string(AccuracyRule r) {
+  switch (r) {
+    case AccuracyRule::means: return "means";
+    case AccuracyRule::paired: return "paired";
+    case AccuracyRule::unpaired: return "unpaired";
+  }
+  return "?";
+}
+
 bool Comparison::regressed() const {
-  return !missing.empty() || !problems.empty() ||
-         std::any_of(changes.begin(), changes.end(), [](const Change& c) { return c.verdict == "regressed"; });
+  return cannot_judge(*this) ||
+         std::any_of(changes.begin(), changes.end(), [](const Change& c) { return c.verdict == Verdict::regressed; });
 }
 
 std::vector<std::string> Comparison::alarms() const {
   std::vector<std::string> out;
-  for (const char* kind : {"accuracy", "wall_time", "instructions"}) {
-    if (std::any_of(changes.begin(), changes.end(),
-                    [kind](const Change& c) { return c.verdict == "regressed" && c.kind == kind; })) {
-      out.emplace_back(kind);
-    }
-  }
-  if (!missing.empty() || !problems.empty()) out.emplace_back("problems");
+  for (const Kind kind : regressed_kinds(*this)) out.emplace_back(to_string(kind));
+  if (cannot_judge(*this)) out.emplace_back("problems");
   return out;
 }
 
@@ -296,9 +353,10 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
     if (b.samples && n.samples) ++(paired ? c.paired_runs : c.unpaired_runs);
     if (scope != Scope::timing && scope != Scope::instructions) {
       if (b.status != n.status) {
-        Change ch{b.id, "status (" + b.status + " -> " + n.status + ")", 0, 0, 0, 0, 1, ""};
-        ch.verdict = b.status == "ok" ? "regressed" : (n.status == "ok" ? "improved" : "regressed");
-        c.changes.push_back(ch);
+        // Leaving ok regresses, as does one failure turned into another; only a return to ok improves.
+        c.changes.push_back({.id = b.id,
+                             .metric = "status (" + b.status + " -> " + n.status + ")",
+                             .verdict = n.status == "ok" ? Verdict::improved : Verdict::regressed});
       }
       std::map<std::string, bool> metrics;
       for (const auto& [k, v] : b.metrics) metrics[k] = true;
@@ -327,37 +385,29 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
             continue;
           }
           const double x = shift->base_mean, y = shift->next_mean;
-          Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
-          ch.rule = shift->paired ? "paired" : "unpaired";
-          ch.ci_lo = shift->ci.lo;
-          ch.ci_hi = shift->ci.hi;
-          ch.ci_level = 1 - shift_alpha(*rule);
-          // |x| already for abs_lower: up is worse for every direction but higher.
-          const bool worse_shift = rule->direction == Direction::higher
-                                       ? shift->diff < 0
-                                       : rule->direction == Direction::two_sided || shift->diff > 0;
-          ch.verdict = rule->direction == Direction::informational ? "changed"
-                       : worse_shift                                 ? "regressed"
-                                                                     : "improved";
-          c.changes.push_back(ch);
+          c.changes.push_back({.id = b.id,
+                               .metric = name,
+                               .verdict = verdict_of(rule->direction, shift->diff),  // of |x| already for abs_lower
+                               .rule = shift->paired ? AccuracyRule::paired : AccuracyRule::unpaired,
+                               .base = x,
+                               .next = y,
+                               .ratio = x != 0 ? y / x : 0.0,
+                               .ci_lo = shift->ci.lo,
+                               .ci_hi = shift->ci.hi,
+                               .ci_level = 1 - shift_alpha(*rule)});
           continue;
         }
         const double x = bi->second, y = ni->second;
-        Change ch{b.id, name, x, y, x != 0 ? y / x : 0.0, 0, 1, ""};
+        Verdict verdict;
         if (std::isnan(x) || std::isnan(y)) {  // a value appeared or vanished (a step that stopped settling)
           if (std::isnan(x) == std::isnan(y)) continue;
-          ch.verdict = std::isnan(y) ? "regressed" : "improved";
-          c.changes.push_back(ch);
-          continue;
+          verdict = std::isnan(y) ? Verdict::regressed : Verdict::improved;
+        } else {
+          if (std::abs(y - x) <= std::max(rule->abs_tol, rule->rel_tol * std::abs(x))) continue;
+          verdict = verdict_of(rule->direction, judged_value(y, rule->direction) - judged_value(x, rule->direction));
         }
-        if (std::abs(y - x) <= std::max(rule->abs_tol, rule->rel_tol * std::abs(x))) continue;
-        if (rule->direction == Direction::informational) {
-          ch.verdict = "changed";
-          c.changes.push_back(ch);
-          continue;
-        }
-        ch.verdict = worse(*rule, x, y) ? "regressed" : "improved";
-        c.changes.push_back(ch);
+        c.changes.push_back({.id = b.id, .metric = name, .verdict = verdict, .base = x, .next = y,
+                             .ratio = x != 0 ? y / x : 0.0});
       }
     }
     if (scope != Scope::accuracy && b.timing && n.timing) {
@@ -374,14 +424,20 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
         c.timed_on_other_hosts.push_back(b.id + ": " + hb + " -> " + hn);
         if (!normalize) continue;
       }
-      Change ch{b.id, "timing (mean step, ns)", mb, mn, mn / mb, cal_ratio > 0 ? mn / mb / cal_ratio : 0.0,
-                mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns), "", "wall_time"};
-      const double judged = normalize && cal_ratio > 0 ? ch.normalized_ratio : ch.ratio;
-      if (ch.p_value >= rule->alpha) continue;
-      if (judged > 1 + rule->min_effect) ch.verdict = "regressed";
-      else if (judged < 1 / (1 + rule->min_effect)) ch.verdict = "improved";
-      else continue;
-      c.changes.push_back(ch);
+      const double ratio = mn / mb, normalized = cal_ratio > 0 ? ratio / cal_ratio : 0.0;
+      const double p = mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns);
+      if (p >= rule->alpha) continue;
+      const double judged = normalize && cal_ratio > 0 ? normalized : ratio;
+      if (!(judged > 1 + rule->min_effect || judged < 1 / (1 + rule->min_effect))) continue;  // NaN: no change
+      c.changes.push_back({.id = b.id,
+                           .metric = "timing (mean step, ns)",
+                           .verdict = verdict_of(Direction::lower, judged - 1),  // slower is worse
+                           .kind = Kind::wall_time,
+                           .base = mb,
+                           .next = mn,
+                           .ratio = ratio,
+                           .normalized_ratio = normalized,
+                           .p_value = p});
     }
   }
   for (const Run& n : next.runs) {
@@ -421,11 +477,11 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
       char norm[32] = "-";
       if (ch.normalized_ratio > 0) std::snprintf(norm, sizeof norm, "%.3f", ch.normalized_ratio);
       const char* fmt = md ? "| %s | %s | %.6g | %.6g | %.4g | %s | %s |\n" : "%-34s %-28s %12.6g %12.6g %8.4g %10s  %s\n";
-      std::string verdict = ch.verdict;
-      if (ch.rule != "means") {
+      std::string verdict(to_string(ch.verdict));
+      if (ch.rule != AccuracyRule::means) {
         char ci[128];
-        std::snprintf(ci, sizeof ci, " (%s %.4g %% CI of the shift [%.4g, %.4g])", ch.rule.c_str(), 100 * ch.ci_level,
-                      ch.ci_lo, ch.ci_hi);
+        std::snprintf(ci, sizeof ci, " (%s %.4g %% CI of the shift [%.4g, %.4g])",
+                      std::string(to_string(ch.rule)).c_str(), 100 * ch.ci_level, ch.ci_lo, ch.ci_hi);
         verdict += ci;
       }
       std::snprintf(line, sizeof line, fmt, ch.id.c_str(), ch.metric.c_str(), ch.base, ch.next, ch.ratio, norm,
@@ -449,12 +505,11 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
   }
   os << "REGRESSED:";
   const char* sep = " ";
-  for (const auto& kind : c.alarms()) {
-    os << sep << (kind == "wall_time" ? "wall time (statistical test)"
-                  : kind == "instructions" ? "instruction count (exact)"
-                                           : kind);
+  for (const Kind kind : regressed_kinds(c)) {
+    os << sep << alarm_words(kind);
     sep = ", ";
   }
+  if (cannot_judge(c)) os << sep << "problems";
   os << "\n";
 }
 
@@ -463,8 +518,8 @@ nlohmann::json to_json(const Comparison& c) {
   for (const auto& ch : c.changes) {
     changes.push_back({{"id", ch.id}, {"metric", ch.metric}, {"base", ch.base}, {"new", ch.next},
                        {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
-                       {"verdict", ch.verdict}, {"kind", ch.kind}, {"rule", ch.rule}});
-    if (ch.rule != "means") {
+                       {"verdict", to_string(ch.verdict)}, {"kind", to_string(ch.kind)}, {"rule", to_string(ch.rule)}});
+    if (ch.rule != AccuracyRule::means) {
       changes.back()["ci"] = {ch.ci_lo, ch.ci_hi};
       changes.back()["ci_level"] = ch.ci_level;
     }

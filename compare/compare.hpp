@@ -14,6 +14,7 @@
 
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -46,16 +47,31 @@ struct Policy {
   const Rule* rule_for(const std::string& metric) const;
 };
 
+/// What a change beyond tolerance is: worse, better, or (an informational metric) only listed.
+enum class Verdict { regressed, improved, changed };
+/// Which test judged a change: the accuracy tolerance, the wall-time statistical test, or the
+/// instruction counts' tolerance. A regression's alarm names it.
+enum class Kind { accuracy, wall_time, instructions };
+/// Which rule judged an accuracy change: `means` (one value a side: the tolerance alone),
+/// `paired` or `unpaired` (Monte Carlo: the interval of the shift, then the tolerance).
+enum class AccuracyRule { means, paired, unpaired };
+
+/// The words the outputs give them ("regressed", "wall_time", "paired", ...): the JSON, the
+/// text and the alarms all spell them through these.
+std::string_view to_string(Verdict v);
+std::string_view to_string(Kind k);
+std::string_view to_string(AccuracyRule r);
+
+/// One change, constructed with named fields: `id`, `metric` and `verdict` have no default, so
+/// a Change that leaves one out is a warning (-Wmissing-field-initializers, an error under -Werror).
 struct Change {
   std::string id, metric;
+  Verdict verdict;
+  Kind kind = Kind::accuracy;
+  AccuracyRule rule = AccuracyRule::means;
   double base = 0, next = 0, ratio = 0;
   double normalized_ratio = 0;  ///< timing: ratio / (calibration ratio), 0 when unknown
   double p_value = 1;           ///< timing
-  std::string verdict;          ///< regressed | improved | changed (informational metrics)
-  std::string kind = "accuracy";  ///< accuracy | wall_time | instructions: which test judged it
-  /// Which rule judged an accuracy change: "means" (one value a side: the tolerance alone),
-  /// "paired" or "unpaired" (Monte Carlo: the interval of the shift, then the tolerance).
-  std::string rule = "means";
   double ci_lo = 0, ci_hi = 0;  ///< paired, unpaired: the interval of next − base
   double ci_level = 0;          ///< its level, 1 − alpha
 };
@@ -85,8 +101,8 @@ struct Comparison {
   /// and the shifts beyond tolerance whose interval held 0 (noise, not listed as changes).
   std::size_t paired_runs = 0, unpaired_runs = 0, within_noise = 0;
   bool regressed() const;
-  /// The kinds (Change::kind) with a regression, and "problems" for what could not be
-  /// judged; empty when nothing regressed.
+  /// The kinds (Change::kind, as to_string words them) with a regression, and "problems" for
+  /// what could not be judged; empty when nothing regressed.
   std::vector<std::string> alarms() const;
 };
 

@@ -12,6 +12,7 @@
 #include "../common/ok_run.hpp"
 #include "compare/compare.hpp"
 #include "core/stats/shift.hpp"
+#include "print_verdicts.hpp"
 
 namespace ctrlbench::report {
 namespace {
@@ -70,8 +71,8 @@ TEST(CompareMonteCarlo, ThePairedIntervalFindsAShiftThePlantSpreadWouldHide) {
   EXPECT_EQ(c.unpaired_runs, 0u);
   const Change* ch = change_of(c, "rmse_m");
   ASSERT_NE(ch, nullptr);
-  EXPECT_EQ(ch->rule, "paired");
-  EXPECT_EQ(ch->verdict, "regressed");
+  EXPECT_EQ(ch->rule, AccuracyRule::paired);
+  EXPECT_EQ(ch->verdict, Verdict::regressed);
   EXPECT_TRUE(c.regressed());
   EXPECT_LT(ch->ci_lo, 0.05e-9);  // the interval holds the true shift, and is tight
   EXPECT_GT(ch->ci_hi, 0.05e-9);
@@ -97,12 +98,12 @@ TEST(CompareMonteCarlo, UnpairedAShiftOfManyStandardErrorsIsFlaggedEitherWay) {
   const Comparison worse = judge(mc_report(base, 7), mc_report(normal(kN, 11.5e-9, 2e-9, 12), 8));
   const Change* ch = change_of(worse, "rmse_m");  // 1.5 nm is 7.5 standard errors of the shift
   ASSERT_NE(ch, nullptr);
-  EXPECT_EQ(ch->rule, "unpaired");
-  EXPECT_EQ(ch->verdict, "regressed");
+  EXPECT_EQ(ch->rule, AccuracyRule::unpaired);
+  EXPECT_EQ(ch->verdict, Verdict::regressed);
   EXPECT_GT(ch->ci_lo, 0.0);
   const Comparison better = judge(mc_report(base, 7), mc_report(normal(kN, 8.5e-9, 2e-9, 12), 8));
   ASSERT_NE(change_of(better, "rmse_m"), nullptr);
-  EXPECT_EQ(change_of(better, "rmse_m")->verdict, "improved");
+  EXPECT_EQ(change_of(better, "rmse_m")->verdict, Verdict::improved);
   EXPECT_FALSE(better.regressed());
 }
 
@@ -120,8 +121,8 @@ TEST(CompareMonteCarlo, FailuresAreJudgedSampleBySample) {
   const Comparison c = judge(mc_report(d.base, 7), mc_report(d.base, 7, 30));
   const Change* ch = change_of(c, "failure_rate");
   ASSERT_NE(ch, nullptr);
-  EXPECT_EQ(ch->rule, "paired");
-  EXPECT_EQ(ch->verdict, "regressed");
+  EXPECT_EQ(ch->rule, AccuracyRule::paired);
+  EXPECT_EQ(ch->verdict, Verdict::regressed);
   EXPECT_DOUBLE_EQ(ch->next - ch->base, 0.15);
   // The rmse of the samples that stayed ok is that of the same plants: no change.
   EXPECT_EQ(change_of(c, "rmse_m"), nullptr);
@@ -135,8 +136,8 @@ TEST(CompareMonteCarlo, RunsWithoutSamplesKeepTheMeansRule) {
   EXPECT_EQ(c.paired_runs + c.unpaired_runs, 0u);
   const Change* ch = change_of(c, "rmse_m");
   ASSERT_NE(ch, nullptr);
-  EXPECT_EQ(ch->rule, "means");
-  EXPECT_EQ(ch->verdict, "regressed");
+  EXPECT_EQ(ch->rule, AccuracyRule::means);
+  EXPECT_EQ(ch->verdict, Verdict::regressed);
 }
 
 TEST(CompareMonteCarlo, TheOutputSaysWhichRuleJudged) {

@@ -8,6 +8,7 @@
 
 #include "../common/ok_run.hpp"
 #include "compare/compare.hpp"
+#include "print_verdicts.hpp"
 
 namespace ctrlbench::report {
 namespace {
@@ -65,7 +66,7 @@ TEST(Compare, FiftyPercentMoreRmseRegressesAndIsNamed) {
   EXPECT_NEAR(c.changes[0].ratio, 1.5, 1e-12);
   EXPECT_TRUE(c.regressed());
   const Comparison better = judge(b, a);
-  EXPECT_EQ(better.changes[0].verdict, "improved");
+  EXPECT_EQ(better.changes[0].verdict, Verdict::improved);
   EXPECT_FALSE(better.regressed());
 }
 
@@ -96,7 +97,7 @@ TEST(Compare, ARetunedControllerIsTheSameRunWithItsParameterChangesListed) {
   EXPECT_EQ(c.param_changes[1].param, "controller.kd");
   EXPECT_EQ(c.param_changes[1].base, "-");
   ASSERT_EQ(c.changes.size(), 1u);
-  EXPECT_EQ(c.changes[0].verdict, "regressed");  // a worse tuning is judged like any other change
+  EXPECT_EQ(c.changes[0].verdict, Verdict::regressed);  // a worse tuning is judged like any other change
   std::ostringstream text;
   write_text(text, c, false);
   EXPECT_THAT(text.str(), HasSubstr("controller.kp"));

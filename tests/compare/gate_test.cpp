@@ -9,6 +9,7 @@
 
 #include "compare/compare.hpp"
 #include "metrics/metric_table.hpp"
+#include "print_verdicts.hpp"
 
 namespace ctrlbench::report {
 namespace {
@@ -38,7 +39,7 @@ double worse(double x, const MetricInfo& m) {
   }
 }
 
-bool flagged(const Comparison& c, const std::string& id, const std::string& metric, const std::string& verdict) {
+bool flagged(const Comparison& c, const std::string& id, const std::string& metric, Verdict verdict) {
   for (const Change& ch : c.changes) {
     if (ch.id == id && ch.metric == metric && ch.verdict == verdict) return true;
   }
@@ -62,10 +63,10 @@ TEST(Gate, EveryMetricOfARealReportChangedOneAndAHalfTimesTheBadWayIsFlagged) {
       next.runs[i].metrics[name] = worse(value, info);
       const Comparison c = judge(real_report(), next);
       if (info.direction == Direction::informational) {
-        EXPECT_TRUE(flagged(c, run.id, name, "changed")) << run.id << ": " << name;
+        EXPECT_TRUE(flagged(c, run.id, name, Verdict::changed)) << run.id << ": " << name;
         EXPECT_FALSE(c.regressed()) << run.id << ": " << name;
       } else {
-        EXPECT_TRUE(flagged(c, run.id, name, "regressed")) << run.id << ": " << name << " " << value;
+        EXPECT_TRUE(flagged(c, run.id, name, Verdict::regressed)) << run.id << ": " << name << " " << value;
         EXPECT_TRUE(c.regressed());
         EXPECT_EQ(c.changes.size(), 1u) << run.id << ": " << name;
       }

@@ -7,6 +7,7 @@
 
 #include "../common/ok_run.hpp"
 #include "compare/compare.hpp"
+#include "print_verdicts.hpp"
 
 namespace ctrlbench::report {
 namespace {
@@ -38,7 +39,7 @@ TEST(InstructionsGate, WithinTwoPercentPassesBeyondItRegresses) {
   const Comparison c = judge(costed(300, 700), costed(300, 700 * 1.021));
   ASSERT_EQ(c.changes.size(), 1u);
   EXPECT_EQ(c.changes[0].metric, "instructions per step (closed loop)");
-  EXPECT_EQ(c.changes[0].kind, "instructions");
+  EXPECT_EQ(c.changes[0].kind, Kind::instructions);
   EXPECT_NEAR(c.changes[0].ratio, 1.021, 1e-12);
   EXPECT_TRUE(c.regressed());
   EXPECT_THAT(c.alarms(), ElementsAre("instructions"));
@@ -50,7 +51,7 @@ TEST(InstructionsGate, WithinTwoPercentPassesBeyondItRegresses) {
 TEST(InstructionsGate, FewerInstructionsAreAnImprovement) {
   const Comparison c = judge(costed(300, 700), costed(200, 700));
   ASSERT_EQ(c.changes.size(), 1u);
-  EXPECT_EQ(c.changes[0].verdict, "improved");
+  EXPECT_EQ(c.changes[0].verdict, Verdict::improved);
   EXPECT_FALSE(c.regressed());
 }
 
@@ -64,7 +65,7 @@ TEST(InstructionsGate, WallTimeAlarmIsNamedApart) {
                                return v;
                              }()));
   ASSERT_EQ(c.changes.size(), 1u);
-  EXPECT_EQ(c.changes[0].kind, "wall_time");
+  EXPECT_EQ(c.changes[0].kind, Kind::wall_time);
   EXPECT_THAT(c.alarms(), ElementsAre("wall_time"));
 }
 
@@ -74,7 +75,7 @@ TEST(InstructionsGate, ScopesSelectWhatIsJudged) {
   EXPECT_FALSE(judge(base, slower, Scope::accuracy).regressed());
   const Comparison only = judge(base, slower, Scope::instructions);
   ASSERT_EQ(only.changes.size(), 1u);
-  EXPECT_EQ(only.changes[0].kind, "instructions");
+  EXPECT_EQ(only.changes[0].kind, Kind::instructions);
   EXPECT_THAT(judge(base, slower, Scope::timing).alarms(), ElementsAre("wall_time", "instructions"));
 }
 
