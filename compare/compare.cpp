@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "core/stats/shift.hpp"
@@ -142,6 +143,119 @@ std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, bool paired
   return shift;
 }
 
+// What compare() was given, for the steps that judge one pair of runs.
+struct Gate {
+  const Report& base;
+  const Report& next;
+  const Policy& policy;
+  Scope scope;
+  bool normalize;
+  double cal_ratio;  // the calibration kernel's time, new / base; 0 when a report has none
+};
+
+// Two runs of one key, and whether their Monte Carlo samples are the same draws.
+struct Pair {
+  const Run& b;
+  const Run& n;
+  bool paired;
+};
+
+double calibration_ratio(const Report& base, const Report& next) {
+  auto calibration = [](const Report& r) {
+    return r.context.is_object() ? r.context.value("calibration_kernel_ns", 0.0) : 0.0;
+  };
+  const double cal_base = calibration(base), cal_next = calibration(next);
+  return cal_base > 0 && cal_next > 0 ? cal_next / cal_base : 0.0;
+}
+
+// The runs of `r` by key; two of one key are a problem, `which` naming the report in it.
+std::map<std::string, const Run*> index_runs(const Report& r, const char* which, Comparison& c) {
+  std::map<std::string, const Run*> by_key;
+  for (const Run& run : r.runs) {
+    if (!by_key.emplace(key_of(run), &run).second) {
+      c.problems.push_back(std::string(which) + ": two runs are the same case: " + run.id);
+    }
+  }
+  return by_key;
+}
+
+// A status that leaves ok regresses, as does one failure turned into another; only a return
+// to ok improves. A metric the new status lacks is then no problem (judge_metric).
+void judge_status(const Run& b, const Run& n, Comparison& c) {
+  if (b.status == n.status) return;
+  c.changes.push_back({.id = b.id,
+                       .metric = "status (" + b.status + " -> " + n.status + ")",
+                       .verdict = n.status == "ok" ? Verdict::improved : Verdict::regressed});
+}
+
+// A Monte Carlo mean: a shift counts when its interval excludes 0 (not noise) and it exceeds
+// the tolerance (not the last bits).
+void judge_shift(const std::string& id, const std::string& name, const Rule& rule, const stats::Shift& shift,
+                 Comparison& c) {
+  const double tol = std::max(rule.abs_tol, rule.rel_tol * std::abs(shift.base_mean));
+  if (std::abs(shift.diff) <= tol) return;
+  if (!shift.excludes_zero()) {
+    ++c.within_noise;
+    return;
+  }
+  const double x = shift.base_mean, y = shift.next_mean;
+  c.changes.push_back({.id = id,
+                       .metric = name,
+                       .verdict = verdict_of(rule.direction, shift.diff),  // of |x| already for abs_lower
+                       .rule = shift.paired ? AccuracyRule::paired : AccuracyRule::unpaired,
+                       .base = x,
+                       .next = y,
+                       .ratio = x != 0 ? y / x : 0.0,
+                       .ci_lo = shift.ci.lo,
+                       .ci_hi = shift.ci.hi,
+                       .ci_level = 1 - shift_alpha(rule)});
+}
+
+// One value a side: the tolerance alone. A value that vanished (a step that stopped
+// settling) regresses whatever the direction, one that appeared improves.
+void judge_means(const std::string& id, const std::string& name, const Rule& rule, double x, double y,
+                 Comparison& c) {
+  Verdict verdict;
+  if (std::isnan(x) || std::isnan(y)) {
+    if (std::isnan(x) == std::isnan(y)) return;
+    verdict = std::isnan(y) ? Verdict::regressed : Verdict::improved;
+  } else {
+    if (std::abs(y - x) <= std::max(rule.abs_tol, rule.rel_tol * std::abs(x))) return;
+    verdict = verdict_of(rule.direction, judged_value(y, rule.direction) - judged_value(x, rule.direction));
+  }
+  c.changes.push_back({.id = id, .metric = name, .verdict = verdict, .base = x, .next = y, .ratio = x != 0 ? y / x : 0.0});
+}
+
+void judge_metric(const Pair& p, const std::string& name, const Policy& policy, Comparison& c) {
+  const Rule* rule = policy.rule_for(name);
+  if (!rule) {
+    c.problems.push_back(p.b.id + ": metric " + name +
+                         " has no rule: add it to metrics/metric_table.cpp or give a policy rule");
+    return;
+  }
+  if (rule->direction == Direction::ignore) return;
+  const auto bi = p.b.metrics.find(name), ni = p.n.metrics.find(name);
+  if (ni == p.n.metrics.end() && bi != p.b.metrics.end() && p.n.status == p.b.status) {
+    c.problems.push_back(p.b.id + ": metric " + name + " is in the base, missing from the new report");
+    return;
+  }
+  if (bi == p.b.metrics.end() || ni == p.n.metrics.end()) return;  // new, or a status change already judged
+  if (const auto shift = sample_shift(p.b, p.n, p.paired, name, *rule)) {
+    judge_shift(p.b.id, name, *rule, *shift, c);
+    return;
+  }
+  judge_means(p.b.id, name, *rule, bi->second, ni->second, c);
+}
+
+// The status, then every metric either run has, in name order.
+void judge_accuracy(const Pair& p, const Policy& policy, Comparison& c) {
+  judge_status(p.b, p.n, c);
+  std::set<std::string> names;
+  for (const auto& [k, v] : p.b.metrics) names.insert(k);
+  for (const auto& [k, v] : p.n.metrics) names.insert(k);
+  for (const std::string& name : names) judge_metric(p, name, policy, c);
+}
+
 // Instruction counts are exact for one binary: no statistics, a relative tolerance (the
 // "instructions" rule, +2 % by default). Judged where both reports measured them; the host
 // does not matter (the count is the binary's, not the machine's). More is worse whatever the
@@ -166,6 +280,46 @@ void judge_instructions(const Run& b, double next, double base, const char* what
                        .ratio = next / base});
 }
 
+// Wall time is noisy: a change needs the Mann-Whitney test's p below alpha and the mean ratio
+// beyond 1 ± min_effect; slower is worse. Times of two hosts are judged only normalised.
+void judge_wall_time(const Gate& g, const Run& b, const Run& n, Comparison& c) {
+  const Rule* rule = g.policy.rule_for("timing");
+  if (!rule || rule->direction == Direction::ignore) return;
+  const double mb = mean(b.timing->sketch_ns), mn = mean(n.timing->sketch_ns);
+  if (mb <= 0) return;
+  if (const std::string hb = timing_host(g.base, b), hn = timing_host(g.next, n); hb != hn) {
+    c.timed_on_other_hosts.push_back(b.id + ": " + hb + " -> " + hn);
+    if (!g.normalize) return;
+  }
+  const double ratio = mn / mb, normalized = g.cal_ratio > 0 ? ratio / g.cal_ratio : 0.0;
+  const double p = mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns);
+  if (p >= rule->alpha) return;
+  const double judged = g.normalize && g.cal_ratio > 0 ? normalized : ratio;
+  if (!(judged > 1 + rule->min_effect || judged < 1 / (1 + rule->min_effect))) return;  // NaN: no change
+  c.changes.push_back({.id = b.id,
+                       .metric = "timing (mean step, ns)",
+                       .verdict = verdict_of(Direction::lower, judged - 1),
+                       .kind = Kind::wall_time,
+                       .base = mb,
+                       .next = mn,
+                       .ratio = ratio,
+                       .normalized_ratio = normalized,
+                       .p_value = p});
+}
+
+// One matched pair: its parameter changes, then what the scope judges, in the order listed.
+void judge_run(const Gate& g, const Run& b, const Run& n, Comparison& c) {
+  diff_params(b, n, c.param_changes);
+  const Pair p{.b = b, .n = n, .paired = b.samples && n.samples && same_draws(*b.samples, *n.samples)};
+  if (b.samples && n.samples) ++(p.paired ? c.paired_runs : c.unpaired_runs);
+  if (g.scope != Scope::timing && g.scope != Scope::instructions) judge_accuracy(p, g.policy, c);
+  if (g.scope == Scope::accuracy || !b.timing || !n.timing) return;
+  judge_instructions(b, n.timing->instructions_per_step, b.timing->instructions_per_step, "step", g.policy, c);
+  judge_instructions(b, n.timing->loop_instructions_per_step, b.timing->loop_instructions_per_step, "closed loop",
+                     g.policy, c);
+  if (g.scope != Scope::instructions) judge_wall_time(g, b, n, c);
+}
+
 // A base run missing from the new report or a problem: what the gate could not judge.
 bool cannot_judge(const Comparison& c) { return !c.missing.empty() || !c.problems.empty(); }
 
@@ -179,16 +333,6 @@ std::vector<Kind> regressed_kinds(const Comparison& c) {
     }
   }
   return out;
-}
-
-// How the REGRESSED line names an alarm: which test fired, and whether it is exact.
-std::string_view alarm_words(Kind k) {
-  switch (k) {
-    case Kind::wall_time: return "wall time (statistical test)";
-    case Kind::instructions: return "instruction count (exact)";
-    case Kind::accuracy: break;
-  }
-  return "accuracy";
 }
 
 }  // namespace
@@ -323,122 +467,20 @@ std::string timing_host(const Report& r, const Run& run) {
 Comparison compare(const Report& base, const Report& next, const Policy& policy, Scope scope, bool normalize) {
   Comparison c;
   if (base.runs.empty()) c.problems.push_back("the base report has no runs: nothing to gate on");
-  std::map<std::string, const Run*> by_key;
-  for (const Run& r : next.runs) {
-    if (!by_key.emplace(key_of(r), &r).second) c.problems.push_back("new report: two runs are the same case: " + r.id);
-  }
-  std::map<std::string, bool> base_keys;
-  for (const Run& r : base.runs) {
-    if (!base_keys.emplace(key_of(r), true).second) c.problems.push_back("base report: two runs are the same case: " + r.id);
-  }
-  std::map<std::string, bool> seen;
-  auto calibration = [](const Report& r) {
-    return r.context.is_object() ? r.context.value("calibration_kernel_ns", 0.0) : 0.0;
-  };
-  const double cal_base = calibration(base);
-  const double cal_next = calibration(next);
-  const double cal_ratio = cal_base > 0 && cal_next > 0 ? cal_next / cal_base : 0.0;
-
+  const auto by_key = index_runs(next, "new report", c);
+  index_runs(base, "base report", c);  // for its duplicates alone: the base is walked in order
+  const Gate g{.base = base, .next = next, .policy = policy, .scope = scope, .normalize = normalize,
+               .cal_ratio = calibration_ratio(base, next)};
+  std::set<std::string> seen;
   for (const Run& b : base.runs) {
     const auto it = by_key.find(key_of(b));
     if (it == by_key.end()) {
       c.missing.push_back(b.id);
       continue;
     }
-    const Run& n = *it->second;
-    seen[key_of(b)] = true;
+    seen.insert(key_of(b));
     ++c.matched;
-    diff_params(b, n, c.param_changes);
-    const bool paired = b.samples && n.samples && same_draws(*b.samples, *n.samples);
-    if (b.samples && n.samples) ++(paired ? c.paired_runs : c.unpaired_runs);
-    if (scope != Scope::timing && scope != Scope::instructions) {
-      if (b.status != n.status) {
-        // Leaving ok regresses, as does one failure turned into another; only a return to ok improves.
-        c.changes.push_back({.id = b.id,
-                             .metric = "status (" + b.status + " -> " + n.status + ")",
-                             .verdict = n.status == "ok" ? Verdict::improved : Verdict::regressed});
-      }
-      std::map<std::string, bool> metrics;
-      for (const auto& [k, v] : b.metrics) metrics[k] = true;
-      for (const auto& [k, v] : n.metrics) metrics[k] = true;
-      for (const auto& [name, unused] : metrics) {
-        const Rule* rule = policy.rule_for(name);
-        if (!rule) {
-          c.problems.push_back(b.id + ": metric " + name +
-                               " has no rule: add it to metrics/metric_table.cpp or give a policy rule");
-          continue;
-        }
-        if (rule->direction == Direction::ignore) continue;
-        const auto bi = b.metrics.find(name), ni = n.metrics.find(name);
-        if (ni == n.metrics.end() && bi != b.metrics.end() && n.status == b.status) {
-          c.problems.push_back(b.id + ": metric " + name + " is in the base, missing from the new report");
-          continue;
-        }
-        if (bi == b.metrics.end() || ni == n.metrics.end()) continue;  // new, or a status change already judged
-        if (const auto shift = sample_shift(b, n, paired, name, *rule)) {
-          // A Monte Carlo mean: a shift counts when its interval excludes 0 (not noise) and it
-          // exceeds the tolerance (not the last bits).
-          const double tol = std::max(rule->abs_tol, rule->rel_tol * std::abs(shift->base_mean));
-          if (std::abs(shift->diff) <= tol) continue;
-          if (!shift->excludes_zero()) {
-            ++c.within_noise;
-            continue;
-          }
-          const double x = shift->base_mean, y = shift->next_mean;
-          c.changes.push_back({.id = b.id,
-                               .metric = name,
-                               .verdict = verdict_of(rule->direction, shift->diff),  // of |x| already for abs_lower
-                               .rule = shift->paired ? AccuracyRule::paired : AccuracyRule::unpaired,
-                               .base = x,
-                               .next = y,
-                               .ratio = x != 0 ? y / x : 0.0,
-                               .ci_lo = shift->ci.lo,
-                               .ci_hi = shift->ci.hi,
-                               .ci_level = 1 - shift_alpha(*rule)});
-          continue;
-        }
-        const double x = bi->second, y = ni->second;
-        Verdict verdict;
-        if (std::isnan(x) || std::isnan(y)) {  // a value appeared or vanished (a step that stopped settling)
-          if (std::isnan(x) == std::isnan(y)) continue;
-          verdict = std::isnan(y) ? Verdict::regressed : Verdict::improved;
-        } else {
-          if (std::abs(y - x) <= std::max(rule->abs_tol, rule->rel_tol * std::abs(x))) continue;
-          verdict = verdict_of(rule->direction, judged_value(y, rule->direction) - judged_value(x, rule->direction));
-        }
-        c.changes.push_back({.id = b.id, .metric = name, .verdict = verdict, .base = x, .next = y,
-                             .ratio = x != 0 ? y / x : 0.0});
-      }
-    }
-    if (scope != Scope::accuracy && b.timing && n.timing) {
-      judge_instructions(b, n.timing->instructions_per_step, b.timing->instructions_per_step, "step", policy, c);
-      judge_instructions(b, n.timing->loop_instructions_per_step, b.timing->loop_instructions_per_step,
-                         "closed loop", policy, c);
-    }
-    if (scope != Scope::accuracy && scope != Scope::instructions && b.timing && n.timing) {
-      const Rule* rule = policy.rule_for("timing");
-      if (!rule || rule->direction == Direction::ignore) continue;
-      const double mb = mean(b.timing->sketch_ns), mn = mean(n.timing->sketch_ns);
-      if (mb <= 0) continue;
-      if (const std::string hb = timing_host(base, b), hn = timing_host(next, n); hb != hn) {
-        c.timed_on_other_hosts.push_back(b.id + ": " + hb + " -> " + hn);
-        if (!normalize) continue;
-      }
-      const double ratio = mn / mb, normalized = cal_ratio > 0 ? ratio / cal_ratio : 0.0;
-      const double p = mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns);
-      if (p >= rule->alpha) continue;
-      const double judged = normalize && cal_ratio > 0 ? normalized : ratio;
-      if (!(judged > 1 + rule->min_effect || judged < 1 / (1 + rule->min_effect))) continue;  // NaN: no change
-      c.changes.push_back({.id = b.id,
-                           .metric = "timing (mean step, ns)",
-                           .verdict = verdict_of(Direction::lower, judged - 1),  // slower is worse
-                           .kind = Kind::wall_time,
-                           .base = mb,
-                           .next = mn,
-                           .ratio = ratio,
-                           .normalized_ratio = normalized,
-                           .p_value = p});
-    }
+    judge_run(g, b, *it->second, c);
   }
   for (const Run& n : next.runs) {
     if (!seen.count(key_of(n))) c.added.push_back(n.id);
@@ -449,56 +491,79 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
   return c;
 }
 
-void write_text(std::ostream& os, const Comparison& c, bool md) {
+namespace {
+
+void write_param_changes(std::ostream& os, const Comparison& c, bool md) {
+  if (c.param_changes.empty()) return;
+  os << (md ? "**Parameters changed** (runs matched by id):\n\n| run | parameter | base | new |\n|---|---|---|---|\n"
+            : "parameters changed (runs matched by id):\n");
   char line[512];
-  if (!c.param_changes.empty()) {
-    os << (md ? "**Parameters changed** (runs matched by id):\n\n| run | parameter | base | new |\n|---|---|---|---|\n"
-              : "parameters changed (runs matched by id):\n");
-    for (const auto& p : c.param_changes) {
-      const char* fmt = md ? "| %s | %s | %s | %s |\n" : "  %-34s %-26s %s -> %s\n";
-      std::snprintf(line, sizeof line, fmt, p.id.c_str(), p.param.c_str(), p.base.c_str(), p.next.c_str());
-      os << line;
-    }
-    os << "\n";
-  }
-  if (c.paired_runs + c.unpaired_runs > 0) {
-    std::snprintf(line, sizeof line,
-                  "%sMonte Carlo runs: accuracy judged by the interval of each mean's shift (a change: the interval "
-                  "excludes 0 and the shift exceeds the tolerance), paired on the same draws for %zu run(s), unpaired "
-                  "(Welch) for %zu; %zu shift(s) beyond tolerance were within the noise.%s\n\n",
-                  md ? "*" : "", c.paired_runs, c.unpaired_runs, c.within_noise, md ? "*" : "");
+  for (const auto& p : c.param_changes) {
+    const char* fmt = md ? "| %s | %s | %s | %s |\n" : "  %-34s %-26s %s -> %s\n";
+    std::snprintf(line, sizeof line, fmt, p.id.c_str(), p.param.c_str(), p.base.c_str(), p.next.c_str());
     os << line;
   }
+  os << "\n";
+}
+
+void write_monte_carlo_note(std::ostream& os, const Comparison& c, bool md) {
+  if (c.paired_runs + c.unpaired_runs == 0) return;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%sMonte Carlo runs: accuracy judged by the interval of each mean's shift (a change: the interval "
+                "excludes 0 and the shift exceeds the tolerance), paired on the same draws for %zu run(s), unpaired "
+                "(Welch) for %zu; %zu shift(s) beyond tolerance were within the noise.%s\n\n",
+                md ? "*" : "", c.paired_runs, c.unpaired_runs, c.within_noise, md ? "*" : "");
+  os << line;
+}
+
+// A change's row; the verdict of a Monte Carlo mean says which interval judged it.
+std::string change_row(const Change& ch, bool md) {
+  char norm[32] = "-";
+  if (ch.normalized_ratio > 0) std::snprintf(norm, sizeof norm, "%.3f", ch.normalized_ratio);
+  std::string verdict(to_string(ch.verdict));
+  if (ch.rule != AccuracyRule::means) {
+    char ci[128];
+    std::snprintf(ci, sizeof ci, " (%s %.4g %% CI of the shift [%.4g, %.4g])", std::string(to_string(ch.rule)).c_str(),
+                  100 * ch.ci_level, ch.ci_lo, ch.ci_hi);
+    verdict += ci;
+  }
+  const char* fmt = md ? "| %s | %s | %.6g | %.6g | %.4g | %s | %s |\n" : "%-34s %-28s %12.6g %12.6g %8.4g %10s  %s\n";
+  char line[512];
+  std::snprintf(line, sizeof line, fmt, ch.id.c_str(), ch.metric.c_str(), ch.base, ch.next, ch.ratio, norm,
+                verdict.c_str());
+  return line;
+}
+
+void write_changes(std::ostream& os, const Comparison& c, bool md) {
   if (c.changes.empty()) {
     os << "no metric changed beyond the policy's tolerances\n";
-  } else {
-    if (md) os << "| run | metric | base | new | ratio | normalized | verdict |\n|---|---|---|---|---|---|---|\n";
-    for (const auto& ch : c.changes) {
-      char norm[32] = "-";
-      if (ch.normalized_ratio > 0) std::snprintf(norm, sizeof norm, "%.3f", ch.normalized_ratio);
-      const char* fmt = md ? "| %s | %s | %.6g | %.6g | %.4g | %s | %s |\n" : "%-34s %-28s %12.6g %12.6g %8.4g %10s  %s\n";
-      std::string verdict(to_string(ch.verdict));
-      if (ch.rule != AccuracyRule::means) {
-        char ci[128];
-        std::snprintf(ci, sizeof ci, " (%s %.4g %% CI of the shift [%.4g, %.4g])",
-                      std::string(to_string(ch.rule)).c_str(), 100 * ch.ci_level, ch.ci_lo, ch.ci_hi);
-        verdict += ci;
-      }
-      std::snprintf(line, sizeof line, fmt, ch.id.c_str(), ch.metric.c_str(), ch.base, ch.next, ch.ratio, norm,
-                    verdict.c_str());
-      os << line;
-    }
+    return;
   }
-  for (const auto& id : c.missing) os << (md ? "- " : "") << "missing in the new report: " << id << "\n";
-  for (const auto& id : c.added) os << (md ? "- " : "") << "new in the new report: " << id << "\n";
-  if (!c.timed_on_other_hosts.empty()) {
-    os << (md ? "\n**" : "") << "WARNING: " << c.timed_on_other_hosts.size()
-       << " run(s) timed on different hosts: raw per-step times of two machines are not comparable. Without "
-          "--normalize their timing was not judged; with it, only by the calibration-normalised ratio."
-       << (md ? "**" : "") << "\n";
-    for (const auto& what : c.timed_on_other_hosts) os << (md ? "- " : "  ") << what << "\n";
+  if (md) os << "| run | metric | base | new | ratio | normalized | verdict |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& ch : c.changes) os << change_row(ch, md);
+}
+
+void write_host_warning(std::ostream& os, const Comparison& c, bool md) {
+  if (c.timed_on_other_hosts.empty()) return;
+  os << (md ? "\n**" : "") << "WARNING: " << c.timed_on_other_hosts.size()
+     << " run(s) timed on different hosts: raw per-step times of two machines are not comparable. Without "
+        "--normalize their timing was not judged; with it, only by the calibration-normalised ratio."
+     << (md ? "**" : "") << "\n";
+  for (const auto& what : c.timed_on_other_hosts) os << (md ? "- " : "  ") << what << "\n";
+}
+
+// How the REGRESSED line names an alarm: which test fired, and whether it is exact.
+std::string_view alarm_words(Kind k) {
+  switch (k) {
+    case Kind::wall_time: return "wall time (statistical test)";
+    case Kind::instructions: return "instruction count (exact)";
+    case Kind::accuracy: break;
   }
-  for (const auto& p : c.problems) os << (md ? "- " : "") << "cannot judge: " << p << "\n";
+  return "accuracy";
+}
+
+void write_outcome(std::ostream& os, const Comparison& c) {
   if (!c.regressed()) {
     os << "ok: nothing regressed\n";
     return;
@@ -511,6 +576,19 @@ void write_text(std::ostream& os, const Comparison& c, bool md) {
   }
   if (cannot_judge(c)) os << sep << "problems";
   os << "\n";
+}
+
+}  // namespace
+
+void write_text(std::ostream& os, const Comparison& c, bool md) {
+  write_param_changes(os, c, md);
+  write_monte_carlo_note(os, c, md);
+  write_changes(os, c, md);
+  for (const auto& id : c.missing) os << (md ? "- " : "") << "missing in the new report: " << id << "\n";
+  for (const auto& id : c.added) os << (md ? "- " : "") << "new in the new report: " << id << "\n";
+  write_host_warning(os, c, md);
+  for (const auto& p : c.problems) os << (md ? "- " : "") << "cannot judge: " << p << "\n";
+  write_outcome(os, c);
 }
 
 nlohmann::json to_json(const Comparison& c) {
