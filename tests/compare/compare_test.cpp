@@ -131,10 +131,34 @@ TEST(Compare, AStepThatStopsSettlingOrARunThatDivergesRegresses) {
   EXPECT_THAT(c.changes[0].metric, HasSubstr("ok -> diverged"));
 }
 
+// The one change between two runs that differ in `metric` alone (base `from`, new `to`).
+Change the_change(const std::string& metric, double from, double to) {
+  report::Run a = run("pid", 1e-8), b = run("pid", 1e-8);
+  a.metrics[metric] = from;
+  b.metrics[metric] = to;
+  const Comparison c = judge(report({a}), report({b}), Scope::accuracy);
+  EXPECT_EQ(c.changes.size(), 1u) << metric << ": " << from << " -> " << to;
+  return c.changes.empty() ? Change{.id = "", .metric = "none", .verdict = Verdict::changed} : c.changes[0];
+}
+
 TEST(Compare, HigherIsBetterWhereThePolicySaysSo) {
-  report::Run worse = run("pid", 1e-8);
-  worse.metrics["within_half_stair_fraction"] = 0.8;
-  EXPECT_TRUE(judge(report({run("pid", 1e-8)}), report({worse})).regressed());
+  // The higher-is-better metrics by name: a drop regresses, a rise improves; rmse_m beside
+  // them the other way round.
+  const struct {
+    const char* metric;
+    double base, lower, higher;
+  } cases[] = {{"bandwidth_hz", 2000, 1500, 2500},
+               {"within_half_stair_fraction", 0.9, 0.8, 0.95},
+               {"stairs_settled", 3, 2, 4}};
+  for (const auto& [metric, base, lower, higher] : cases) {
+    const Change drop = the_change(metric, base, lower), rise = the_change(metric, base, higher);
+    EXPECT_EQ(drop.metric, metric);
+    EXPECT_EQ(drop.verdict, Verdict::regressed) << metric;
+    EXPECT_EQ(rise.metric, metric);
+    EXPECT_EQ(rise.verdict, Verdict::improved) << metric;
+  }
+  EXPECT_EQ(the_change("rmse_m", 2e-8, 1e-8).verdict, Verdict::improved);
+  EXPECT_EQ(the_change("rmse_m", 1e-8, 2e-8).verdict, Verdict::regressed);
 }
 
 TEST(Compare, TimingFromTheSameDistributionDoesNotAlarm) {
