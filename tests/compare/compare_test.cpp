@@ -8,6 +8,7 @@
 
 #include "../common/ok_run.hpp"
 #include "compare/compare.hpp"
+#include "metrics/metric_table.hpp"
 #include "print_verdicts.hpp"
 
 namespace ctrlbench::report {
@@ -159,6 +160,34 @@ TEST(Compare, HigherIsBetterWhereThePolicySaysSo) {
   }
   EXPECT_EQ(the_change("rmse_m", 2e-8, 1e-8).verdict, Verdict::improved);
   EXPECT_EQ(the_change("rmse_m", 1e-8, 2e-8).verdict, Verdict::regressed);
+}
+
+TEST(Compare, EveryLowerOrHigherMetricOfTheTableRegressesWorseAndImprovesBetter) {
+  // From 1, twice the metric's tolerance the worse way and the better way (one unit where the
+  // tolerance is 0: the counts), judged by the means rule; half the tolerance is no change.
+  int walked = 0;
+  for (const MetricInfo& info : metric_table()) {
+    if (info.direction != Direction::lower && info.direction != Direction::higher) continue;
+    const std::string name(info.name);
+    const double tol = std::max(info.abs_tol, info.rel_tol * 1.0), step = tol > 0 ? 2 * tol : 1.0;
+    const double worse_way = info.direction == Direction::higher ? -1.0 : 1.0;
+    const Change worse = the_change(name, 1.0, 1.0 + worse_way * step);
+    const Change better = the_change(name, 1.0, 1.0 - worse_way * step);
+    EXPECT_EQ(worse.metric, name);
+    EXPECT_EQ(worse.verdict, Verdict::regressed) << name;
+    EXPECT_EQ(worse.rule, AccuracyRule::means) << name;
+    EXPECT_EQ(better.metric, name);
+    EXPECT_EQ(better.verdict, Verdict::improved) << name;
+    EXPECT_EQ(better.rule, AccuracyRule::means) << name;
+    if (tol > 0) {
+      report::Run a = run("pid", 1e-8), b = run("pid", 1e-8);
+      a.metrics[name] = 1.0;
+      b.metrics[name] = 1.0 + worse_way * tol / 2;
+      EXPECT_TRUE(judge(report({a}), report({b}), Scope::accuracy).changes.empty()) << name;
+    }
+    ++walked;
+  }
+  EXPECT_GE(walked, 20);  // the table's lower and higher metrics, not an empty loop
 }
 
 TEST(Compare, TimingFromTheSameDistributionDoesNotAlarm) {
