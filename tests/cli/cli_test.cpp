@@ -1,6 +1,7 @@
 // The ctrlbench command as a user runs it: exit codes, messages, no half reports.
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -90,61 +91,85 @@ TEST_F(Cli, TheShippedSuiteFileParses) {
   EXPECT_THAT(r.output, HasSubstr("suites/li2014.json: no case to run"));  // parsed, valid, filtered to nothing
 }
 
+// Each exit code of `compare` for its cause (README, Comparing reports): 0 nothing regressed,
+// 1 a regression or what the gate cannot see (a run or a metric gone), 2 bad input.
 TEST_F(Cli, CompareExitCodes) {
   const std::string suite = write("q.json", R"({"name": "q", "controllers": ["pid"], "plants": ["li2014"],
       "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 1e-4}, "timing": {"samples": 300, "warmup": 30}})");
   ASSERT_EQ(run_ctrlbench("run " + suite + " -o " + report()).code, 0);
   const std::string base = report();
-  EXPECT_EQ(run_ctrlbench("compare " + base + " " + base).code, 0);
+  const nlohmann::json good = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
+  const double rmse = good["runs"][0]["metrics"]["rmse_m"].get<double>();
+  auto edited = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    return write(name, j.dump());
+  };
 
-  // The same report with one RMSE 50 % higher.
-  nlohmann::json j = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
-  j["runs"][0]["metrics"]["rmse_m"] = j["runs"][0]["metrics"]["rmse_m"].get<double>() * 1.5;
-  const std::string worse = write("worse.json", j.dump());
-  const Result r = run_ctrlbench("compare " + base + " " + worse + " --format md");
-  EXPECT_EQ(r.code, 1);
-  EXPECT_THAT(r.output, AllOf(HasSubstr("| pid/li2014/step_1um | rmse_m |"), HasSubstr("regressed")));
+  // 0: nothing regressed, the same report or a better one.
+  const Result same = run_ctrlbench("compare " + base + " " + base);
+  EXPECT_EQ(same.code, 0) << same.output;
+  EXPECT_THAT(same.output, AllOf(HasSubstr("no metric changed beyond the policy's tolerances"),
+                                 HasSubstr("ok: nothing regressed")));
+  const Result better = run_ctrlbench(
+      "compare " + base + " " + edited("better.json", [&](auto& j) { j["runs"][0]["metrics"]["rmse_m"] = rmse / 2; }) +
+      " --format md");
+  EXPECT_EQ(better.code, 0) << better.output;
+  EXPECT_THAT(better.output, AllOf(HasSubstr("| pid/li2014/step_1um | rmse_m |"), HasSubstr("| 0.5 | - | improved |\n"),
+                                   HasSubstr("ok: nothing regressed")));
 
-  // What the gate cannot see fails it, by name: a run gone (exit 1), runs not a list (exit 2).
-  nlohmann::json fewer = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
-  fewer["runs"][0]["metrics"].erase("overshoot_pct");
-  const Result gone = run_ctrlbench("compare " + base + " " + write("fewer.json", fewer.dump()));
-  EXPECT_EQ(gone.code, 1);
-  EXPECT_THAT(gone.output, HasSubstr("pid/li2014/step_1um: metric overshoot_pct is in the base, missing"));
-  // No run matched: nothing was compared, and that is bad input, not a verdict.
-  fewer["runs"] = nlohmann::json::array();
-  const Result none = run_ctrlbench("compare " + base + " " + write("none.json", fewer.dump()));
-  EXPECT_EQ(none.code, 2);
-  EXPECT_THAT(none.output, HasSubstr("none.json: no run has the id of a run of"));
-  nlohmann::json relabelled = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
-  relabelled["runs"][0]["id"] = "pid_v2/li2014/step_1um";
-  const Result other = run_ctrlbench("compare " + base + " " + write("relabelled.json", relabelled.dump()));
-  EXPECT_EQ(other.code, 2);
-  EXPECT_THAT(other.output, AllOf(HasSubstr("base: pid/li2014/step_1um"), HasSubstr("new: pid_v2/li2014/step_1um")));
+  // 1: a regression, named with its verdict, and nothing else amiss.
+  const Result worse = run_ctrlbench(
+      "compare " + base + " " + edited("worse.json", [&](auto& j) { j["runs"][0]["metrics"]["rmse_m"] = rmse * 1.5; }) +
+      " --format md");
+  EXPECT_EQ(worse.code, 1) << worse.output;
+  EXPECT_THAT(worse.output, AllOf(HasSubstr("| pid/li2014/step_1um | rmse_m |"), HasSubstr("| 1.5 | - | regressed |\n"),
+                                  HasSubstr("REGRESSED: accuracy\n"), Not(HasSubstr("cannot judge"))));
+
+  // 1: what the gate cannot see fails it, by name: a metric gone, a run gone.
+  const Result gone = run_ctrlbench(
+      "compare " + base + " " + edited("fewer.json", [](auto& j) { j["runs"][0]["metrics"].erase("overshoot_pct"); }));
+  EXPECT_EQ(gone.code, 1) << gone.output;
+  EXPECT_THAT(gone.output, AllOf(HasSubstr("cannot judge: pid/li2014/step_1um: metric overshoot_pct is in the base, missing"),
+                                 HasSubstr("REGRESSED: problems\n")));
+  const std::string two_runs = edited("two_runs.json", [](auto& j) {
+    j["runs"].push_back(j["runs"][0]);
+    j["runs"][1]["id"] = "pid_b/li2014/step_1um";
+  });
+  const Result run_gone = run_ctrlbench("compare " + two_runs + " " + base);
+  EXPECT_EQ(run_gone.code, 1) << run_gone.output;
+  EXPECT_THAT(run_gone.output, AllOf(HasSubstr("missing in the new report: pid_b/li2014/step_1um"),
+                                     HasSubstr("REGRESSED: problems\n")));
 
   // A retuned controller keeps its id: its parameter change is shown beside the metric change.
-  nlohmann::json retuned = ctrlbench::report::to_json(ctrlbench::report::read_report(base));
-  retuned["runs"][0]["params"]["controller"]["kp"] = 12345.0;
-  retuned["runs"][0]["metrics"]["rmse_m"] = retuned["runs"][0]["metrics"]["rmse_m"].get<double>() * 2;
-  const Result tuned = run_ctrlbench("compare " + base + " " + write("retuned.json", retuned.dump()));
-  EXPECT_EQ(tuned.code, 1);
+  const Result tuned = run_ctrlbench("compare " + base + " " + edited("retuned.json", [&](auto& j) {
+                                       j["runs"][0]["params"]["controller"]["kp"] = 12345.0;
+                                       j["runs"][0]["metrics"]["rmse_m"] = rmse * 2;
+                                     }));
+  EXPECT_EQ(tuned.code, 1) << tuned.output;
   EXPECT_THAT(tuned.output, AllOf(HasSubstr("parameters changed"), HasSubstr("controller.kp"), HasSubstr("-> 12345"),
                                   HasSubstr("rmse_m"), Not(HasSubstr("missing in the new report"))));
-  fewer["runs"] = nlohmann::json::object();
-  const Result object = run_ctrlbench("compare " + base + " " + write("object.json", fewer.dump()));
-  EXPECT_EQ(object.code, 2);
-  EXPECT_THAT(object.output, HasSubstr("object.json: runs: expected a list"));
 
-  j["schema_version"] = 7;
-  const std::string future = write("future.json", j.dump());
-  const Result v = run_ctrlbench("compare " + base + " " + future);
-  EXPECT_EQ(v.code, 2);
-  EXPECT_THAT(v.output, HasSubstr("schema_version 7"));
-  EXPECT_EQ(run_ctrlbench("compare " + base + " /no/such/report.json").code, 2);
-  const std::string policy = write("policy.json", "{\"rules\": [");
-  const Result p = run_ctrlbench("compare " + base + " " + base + " --policy " + policy);
-  EXPECT_EQ(p.code, 2);
-  EXPECT_THAT(p.output, HasSubstr("parse error"));
+  // 2: bad input, naming the file and why. No run matched is bad input too: nothing was
+  // compared, which is not a verdict.
+  const auto bad_input = [&](const std::string& args, const ::testing::Matcher<const std::string&>& says) {
+    const Result r = run_ctrlbench("compare " + args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+    EXPECT_THAT(r.output, says) << args;
+  };
+  bad_input(base + " /no/such/report.json", HasSubstr("/no/such/report.json: cannot open"));
+  bad_input(base + " " + write("broken.json", R"({"schema_version": 1, "runs": [)"),
+            AllOf(HasSubstr("broken.json"), HasSubstr("parse error")));
+  bad_input(base + " " + edited("object.json", [](auto& j) { j["runs"] = nlohmann::json::object(); }),
+            HasSubstr("object.json: runs: expected a list"));
+  bad_input(base + " " + edited("future.json", [](auto& j) { j["schema_version"] = 7; }),
+            AllOf(HasSubstr("future.json"), HasSubstr("schema_version 7")));
+  bad_input(base + " " + edited("none.json", [](auto& j) { j["runs"] = nlohmann::json::array(); }),
+            HasSubstr("none.json: no run has the id of a run of"));
+  bad_input(base + " " + edited("relabelled.json", [](auto& j) { j["runs"][0]["id"] = "pid_v2/li2014/step_1um"; }),
+            HasSubstr("base: pid/li2014/step_1um, ...; new: pid_v2/li2014/step_1um"));
+  bad_input(base + " " + base + " --policy " + write("policy.json", "{\"rules\": ["),
+            AllOf(HasSubstr("policy.json"), HasSubstr("parse error")));
 }
 
 }  // namespace
