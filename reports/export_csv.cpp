@@ -5,19 +5,10 @@
 #include <set>
 #include <string>
 
+#include "core/csv_cell.hpp"
+
 namespace ctrlbench::report {
 namespace {
-
-// RFC 4180: a field with a comma, a quote or a line break is quoted, its quotes doubled.
-std::string field(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char ch : text) {
-    if (ch == '"') out += '"';
-    out += ch;
-  }
-  return out + "\"";
-}
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "";
@@ -39,17 +30,17 @@ void write_csv(std::ostream& os, const Report& r) {
     }
   }
   os << "id,controller,plant,reference,seed,sample,status";
-  for (const auto& k : drawn) os << "," << field("drawn." + k);
-  for (const auto& k : metrics) os << "," << field(k);
+  for (const auto& k : drawn) os << "," << csv_text_cell("drawn." + k);
+  for (const auto& k : metrics) os << "," << csv_text_cell(k);
   os << "\n";
   auto ids = [&](const Run& run) {
-    os << field(run.id) << "," << field(run.controller) << "," << field(run.plant) << "," << field(run.reference) << ","
+    os << csv_text_cell(run.id) << "," << csv_text_cell(run.controller) << "," << csv_text_cell(run.plant) << "," << csv_text_cell(run.reference) << ","
        << run.seed << ",";
   };
   for (const Run& run : r.runs) {
     if (!run.samples) {
       ids(run);
-      os << "," << field(run.status);
+      os << "," << csv_text_cell(run.status);
       for (std::size_t i = 0; i < drawn.size(); ++i) os << ",";
       for (const auto& k : metrics) {
         const auto it = run.metrics.find(k);
@@ -61,7 +52,7 @@ void write_csv(std::ostream& os, const Report& r) {
     const SampleSet& s = *run.samples;
     for (std::size_t i = 0; i < s.status.size(); ++i) {
       ids(run);
-      os << i << "," << field(s.status[i]);
+      os << i << "," << csv_text_cell(s.status[i]);
       for (const auto& k : drawn) {
         const auto it = s.drawn.find(k);
         os << "," << (it == s.drawn.end() ? "" : number(it->second[i]));

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/csv_cell.hpp"
+
 namespace ctrlbench {
 
 void Trace::write_csv(std::ostream& os, std::size_t begin, std::size_t end) const {
   os << "t_s,r_m,y_m,e_m,u_v";
-  for (const auto& name : probe_names) os << ',' << name;
+  for (const auto& name : probe_names) os << ',' << csv_text_cell(name);  // a plugin's: quoted, neutralised
   os << '\n';
   char buf[32];
   auto put = [&](double v) {

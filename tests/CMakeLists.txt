@@ -15,6 +15,7 @@ add_test(NAME Build.NoRunpathResolvesAgainstTheWorkingDirectory
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runpath_test.sh ${PROJECT_BINARY_DIR})
 
 add_subdirectory(core)
+add_subdirectory(framework)
 add_subdirectory(plants)
 add_subdirectory(references)
 add_subdirectory(metrics)

@@ -64,5 +64,35 @@ TEST(ExportCsv, ReadsBackOneRowPerRunAndSampleWithTheReportsDoubles) {
   EXPECT_EQ(rows[3][10], "");
 }
 
+// A stranger's report may name a run or a metric "=HYPERLINK(...)": every text cell that a
+// spreadsheet would evaluate begins with an apostrophe, numbers (negative ones too) do not.
+TEST(ExportCsv, TextCellsASpreadsheetWouldEvaluateAreNeutralisedNumbersAreNot) {
+  report::Run r = run("=HYPERLINK(\"http://x\")/linear2/step", false);
+  r.controller = "+cmd";
+  r.plant = "-2+3";
+  r.reference = "@SUM(A1)";
+  r.status = "\tok";
+  r.metrics = {{"\rrmse_m", -1.5}, {"iae", 2.0}};
+  report::Report rep;
+  rep.runs = {r};
+  std::ostringstream os;
+  report::write_csv(os, rep);
+  std::istringstream in(os.str());
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) rows.push_back(ctrlbench::testing::csv_fields(line));
+  ASSERT_EQ(rows.size(), 2u) << os.str();  // a quoted carriage return does not end a line
+  EXPECT_EQ(rows[1][0], "'=HYPERLINK(\"http://x\")/linear2/step");
+  EXPECT_EQ(rows[1][1], "'+cmd");
+  EXPECT_EQ(rows[1][2], "'-2+3");
+  EXPECT_EQ(rows[1][3], "'@SUM(A1)");
+  EXPECT_EQ(rows[1][6], "'\tok");
+  // Metric columns in name order: "\rrmse_m" (a carriage return sorts first), then iae.
+  EXPECT_EQ(rows[0][7], "'\rrmse_m");
+  EXPECT_EQ(rows[0][8], "iae");
+  EXPECT_EQ(rows[1][7], "-1.5");  // a number, negative, as it is
+  EXPECT_EQ(rows[1][8], "2");
+}
+
 }  // namespace
 }  // namespace ctrlbench

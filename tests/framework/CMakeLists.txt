@@ -1,0 +1,1 @@
+ctrlbench_test(framework_tests params_test.cpp)
