@@ -1,14 +1,22 @@
 // The ctrlbench command as a user runs it: exit codes, messages, no half reports.
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../common/csv_line.hpp"
 #include "../common/ctrlbench_command.hpp"
 #include "../common/scratch_dir.hpp"
+#include "bench/builtin_suites.hpp"
+#include "bench/builtins.hpp"
+#include "bench/suite.hpp"
 #include "results/report.hpp"
 
 namespace {
@@ -37,45 +45,178 @@ TEST_F(Cli, VersionAndHelp) {
 }
 
 TEST_F(Cli, BadSuitesExitWith2AndWriteNoReport) {
+  // Each bad suite, and the one line it is told with: the file, where in it, what is wrong.
+  const ctrlbench::Registries registries = ctrlbench::builtin_registries();
+  std::string known;
+  for (const auto& e : registries.controllers.entries()) known += (known.empty() ? "" : ", ") + e.name;
+  ASSERT_EQ(known.rfind("tsm_smdo, tsm, bl_smc, pid", 0), 0u) << known;  // the paper's four, first and in order
   const std::string cases[][2] = {
-      {"{\"name\": \"x\", \"controllers\": [\"pid\",]}", "line 1"},
+      {"{\"name\": \"x\", \"controllers\": [\"pid\",]}",  // the ']' is column 37
+       "malformed JSON: parse error at line 1, column 37: syntax error while parsing value - unexpected ']'; "
+       "expected '[', '{', or a literal"},
       {"{\"name\": \"x\", \"controllers\": [\"pid\"], \"plants\": [\"li2014\"], \"references\": [\"step_1um\"], \"speed\": 1}",
-       "speed: unknown key"},
+       "speed: unknown key; expected one of name, description, controllers, plants, references, sim, timing, budget, cases, tuning, "
+       "uncertainty"},
       {"{\"name\": \"x\", \"controllers\": [\"pdi\"], \"plants\": [\"li2014\"], \"references\": [\"step_1um\"]}",
-       "unknown controller 'pdi'; known: tsm_smdo, tsm, bl_smc, pid"},
+       "controllers[0]: unknown controller 'pdi'; known: " + known +
+           "; no plugin is loaded: a plugin's controller needs --plugin PATH or CTRLBENCH_PLUGIN_PATH"},
       {"{\"name\": \"x\", \"controllers\": [\"pid\"], \"plants\": [\"li2014\"], \"references\": [], \"sim\": {}}",
-       "references: empty list"},
+       "references: empty list: nothing to run"},
       {"{\"name\": \"x\", \"controllers\": [\"pid\"], \"plants\": [\"li2014\"], \"references\": [\"step_1um\"], "
        "\"sim\": {\"dt_s\": \"fast\"}}",
-       "sim.dt_s: expected a number in s"},
+       "sim.dt_s: expected a number in s, got string \"fast\""},
   };
   int i = 0;
   for (const auto& [text, message] : cases) {
     const std::string suite = write("bad" + std::to_string(i++) + ".json", text);
     const Result r = run_ctrlbench("run " + suite + " -o " + report());
     EXPECT_EQ(r.code, 2) << r.output;
-    EXPECT_THAT(r.output, AllOf(HasSubstr(suite), HasSubstr(message)));
+    EXPECT_EQ(r.output, "ctrlbench: " + suite + ": " + message + "\n");
     EXPECT_FALSE(fs::exists(report()));
   }
+  std::string builtin;
+  for (const auto& b : ctrlbench::builtin_suites()) builtin += (builtin.empty() ? "" : ", ") + b.name;
   const Result missing = run_ctrlbench("run no_such_suite -o " + report());
   EXPECT_EQ(missing.code, 2);
-  EXPECT_THAT(missing.output, HasSubstr("built-in: "));
-  const Result filter = run_ctrlbench("run --filter nothing_matches -o " + report());
+  EXPECT_EQ(missing.output,
+            "ctrlbench: no_such_suite: no such suite file, and no built-in suite of that name (built-in: " + builtin + ")\n");
+  const Result filter = run_ctrlbench("run --filter nothing_matches -o " + report());  // the default suite
   EXPECT_EQ(filter.code, 2);
-  EXPECT_THAT(filter.output, HasSubstr("no case to run"));
+  EXPECT_EQ(filter.output, "ctrlbench: built-in suite li2014: no case to run matches --filter \"nothing_matches\"\n");
   EXPECT_FALSE(fs::exists(report()));
 }
 
 TEST_F(Cli, RunsASuiteWritesTheReportAndTraces) {
+  // 2e-4 s at 1e-8 s: 20 000 steps, one trace row every 7th, so 2858 rows (the last at step 19 999).
   const std::string suite = write("ok.json", R"({"name": "ok", "controllers": ["pid", "bl_smc"], "plants": ["li2014"],
-      "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 2e-4}, "timing": {"samples": 500, "warmup": 50}})");
+      "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 2e-4, "decimation": 7},
+      "timing": {"samples": 500, "warmup": 50}})");
   const Result r = run_ctrlbench("run " + suite + " --threads 2 -o " + report() + " --traces " + scratch_.file("traces"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr("step_1um"), HasSubstr("pid/li2014"), HasSubstr("[2/2]")));
+
   const auto rep = ctrlbench::report::read_report(report());
   ASSERT_EQ(rep.runs.size(), 2u);
-  EXPECT_EQ(rep.runs[0].status, "ok");
-  EXPECT_TRUE(fs::exists(scratch_.path() / "traces" / "pid__li2014__step_1um.csv"));
+  const std::string ids[] = {"pid/li2014/step_1um", "bl_smc/li2014/step_1um"};  // the suite's order
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& run = rep.runs[i];
+    EXPECT_EQ(run.id, ids[i]);
+    EXPECT_EQ(run.status, "ok") << run.error;
+    EXPECT_EQ(run.error, "");
+    EXPECT_EQ(run.steps, 20000);
+    EXPECT_EQ(run.dt_s, 1e-8);
+    ASSERT_TRUE(run.timing.has_value()) << run.id;
+    EXPECT_EQ(run.timing->samples, 500u);
+  }
+
+  // One trace a case, named by its id, and nothing else.
+  std::set<std::string> files;
+  for (const auto& f : fs::directory_iterator(scratch_.path() / "traces")) files.insert(f.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{"pid__li2014__step_1um.csv", "bl_smc__li2014__step_1um.csv"}));
+  for (const std::string& controller : {std::string("pid"), std::string("bl_smc")}) {
+    SCOPED_TRACE(controller);
+    std::ifstream in(scratch_.path() / "traces" / (controller + "__li2014__step_1um.csv"));
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    ASSERT_FALSE(lines.empty());
+    // t, r, y, e, u, then the controller's probes in its order.
+    std::string header = "t_s,r_m,y_m,e_m,u_v";
+    const auto fresh = ctrlbench::builtin_registries().controllers.create(controller, nullptr);
+    for (const std::string& probe : fresh->probe_names()) header += "," + probe;
+    EXPECT_EQ(lines[0], header);
+    ASSERT_EQ(lines.size(), 1u + 2858u);  // the header, then ceil(20000 / 7) rows
+    const auto row = [&](std::size_t i) {
+      std::vector<double> v;
+      for (const std::string& field : ctrlbench::testing::csv_fields(lines[1 + i])) v.push_back(std::stod(field));
+      return v;
+    };
+    const std::size_t columns = ctrlbench::testing::csv_fields(header).size();
+    for (std::size_t i = 0; i < 2858; ++i) ASSERT_EQ(row(i).size(), columns) << "row " << i;
+    // Row 0 is step 0: the plant at rest, the 1 um step already up (it is at t = 0).
+    const std::vector<double> first = row(0);
+    EXPECT_EQ(first[0], 0.0);
+    EXPECT_EQ(first[1], 1e-6);
+    EXPECT_EQ(first[2], 0.0);
+    EXPECT_EQ(first[3], -1e-6);
+    // Row i is step 7 i, at t = 7 i dt: the rows are spaced by the decimation.
+    EXPECT_EQ(row(1)[0], 7 * 1e-8);
+    EXPECT_EQ(row(2857)[0], static_cast<double>(2857 * 7) * 1e-8);
+    EXPECT_EQ(row(2857)[1], 1e-6);
+  }
+}
+
+TEST_F(Cli, TheShippedSuiteFileParses) {
+  const std::string path = std::string(CTRLBENCH_SOURCE_DIR) + "/suites/li2014.json";
+  // Through the command: parsed, valid, then filtered to nothing (exit 2, no report).
+  const Result r = run_ctrlbench("run " + path + " --filter nothing -o " + report());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output, "ctrlbench: " + path + ": no case to run matches --filter \"nothing\"\n");
+  EXPECT_FALSE(fs::exists(report()));
+
+  // Field by field, against the file read as plain JSON.
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const ctrlbench::Suite s = ctrlbench::load_suite(path, ctrlbench::builtin_registries());
+  EXPECT_EQ(s.name, j.at("name").get<std::string>());
+  EXPECT_EQ(s.source, path);
+  EXPECT_EQ(s.as_given, j);
+  const auto name_of = [](const nlohmann::json& e) {
+    return e.is_string() ? e.get<std::string>() : e.at("name").get<std::string>();
+  };
+  using Components = std::vector<ctrlbench::ComponentSpec>;
+  bool some_object = false;  // an entry with its own keys is read too, not only names
+  for (const auto& [key, parsed] : {std::pair<const char*, const Components*>{"controllers", &s.controllers},
+                                    {"plants", &s.plants},
+                                    {"references", &s.references}}) {
+    const nlohmann::json& given = j.at(key);
+    ASSERT_EQ(parsed->size(), given.size()) << key;
+    for (std::size_t i = 0; i < given.size(); ++i) {
+      SCOPED_TRACE(std::string(key) + "[" + std::to_string(i) + "]");
+      const nlohmann::json& e = given[i];
+      const ctrlbench::ComponentSpec& c = (*parsed)[i];
+      some_object = some_object || e.is_object();
+      EXPECT_EQ(c.name, name_of(e));
+      EXPECT_EQ(c.params, e.is_object() ? e.value("params", nlohmann::json::object()) : nlohmann::json::object());
+      EXPECT_EQ(c.label, e.is_object() ? e.value("label", std::string()) : std::string());
+      EXPECT_EQ(c.shortened, e.is_object() ? e.value("shortened", nlohmann::json::object()) : nlohmann::json::object());
+      // Shortened unless --full; the file's own params with it.
+      nlohmann::json shortened = c.params;
+      for (const auto& [name, value] : c.shortened.items()) shortened[name] = value;
+      EXPECT_EQ(ctrlbench::effective_params(c, false), shortened);
+      EXPECT_EQ(ctrlbench::effective_params(c, true), c.params);
+    }
+  }
+  EXPECT_TRUE(some_object);
+
+  const nlohmann::json& sim = j.at("sim");
+  EXPECT_EQ(s.sim.dt_s, sim.at("dt_s").get<double>());
+  EXPECT_EQ(s.sim.seeds, sim.at("seeds").get<std::vector<std::uint64_t>>());
+  EXPECT_EQ(s.sim.duration_s, sim.value("duration_s", 0.0));       // 0: each reference's own
+  EXPECT_EQ(s.sim.integrator, sim.value("integrator", std::string()));  // "": each plant's own
+  EXPECT_EQ(s.sim.decimation, sim.value("decimation", 0));          // 0: auto
+  const nlohmann::json& timing = j.at("timing");
+  EXPECT_EQ(s.timing.samples, timing.at("samples").get<std::size_t>());
+  EXPECT_EQ(s.timing.warmup, timing.at("warmup").get<std::size_t>());
+  EXPECT_EQ(s.timing.repetitions, timing.value("repetitions", std::size_t{3}));
+  const nlohmann::json& budget = j.at("budget");
+  EXPECT_EQ(s.budget.rate_hz, budget.at("rate_hz").get<double>());
+  EXPECT_EQ(s.budget.fraction, budget.at("fraction").get<double>());
+  EXPECT_EQ(s.cases.empty(), !j.contains("cases"));  // none given: the cross product
+  EXPECT_EQ(s.uncertainty.has_value(), j.contains("uncertainty"));
+
+  // The cases: every reference, plant and controller of the file, in that nesting, one seed.
+  std::vector<std::string> ids;
+  for (const nlohmann::json& rf : j.at("references")) {
+    for (const nlohmann::json& p : j.at("plants")) {
+      for (const nlohmann::json& c : j.at("controllers")) {
+        ids.push_back(name_of(c) + "/" + name_of(p) + "/" + name_of(rf));
+      }
+    }
+  }
+  ASSERT_EQ(sim.at("seeds").size(), 1u);  // one seed: no seed in the ids
+  std::vector<std::string> expanded;
+  for (const ctrlbench::Case& c : ctrlbench::expand_cases(s, "")) expanded.push_back(c.id);
+  EXPECT_EQ(expanded, ids);
 }
 
 TEST_F(Cli, ListsSuitesAndParameters) {
@@ -84,11 +225,6 @@ TEST_F(Cli, ListsSuitesAndParameters) {
   EXPECT_THAT(suites.output, AllOf(HasSubstr("li2014"), HasSubstr("reproduction")));
   const Result params = run_ctrlbench("list --params bl_smc");
   EXPECT_THAT(params.output, AllOf(HasSubstr("phi"), HasSubstr("m/s"), HasSubstr("range (0, inf)")));
-}
-
-TEST_F(Cli, TheShippedSuiteFileParses) {
-  const Result r = run_ctrlbench("run " + std::string(CTRLBENCH_SOURCE_DIR) + "/suites/li2014.json --filter nothing -o " + report());
-  EXPECT_THAT(r.output, HasSubstr("suites/li2014.json: no case to run"));  // parsed, valid, filtered to nothing
 }
 
 // Each exit code of `compare` for its cause (README, Comparing reports): 0 nothing regressed,
