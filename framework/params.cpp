@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -106,8 +107,20 @@ std::string join(const std::vector<std::string>& items, const char* sep) {
   return out;
 }
 
+// JSON writes NaN and the infinities as null; a message names them.
 std::string json_kind(const nlohmann::json& v) {
+  if (v.is_number_float() && !std::isfinite(v.get<double>())) return "number " + format_value(v.get<double>());
   return std::string(v.type_name()) + " " + v.dump();
+}
+
+// A refused value as a message names it: format_value's short form where that reads back as
+// the value, else every digit ("0.99999999999999989 is outside [1, inf)", not "1 is outside").
+std::string refused_value(double v) {
+  const std::string short_form = format_value(v);
+  if (!std::isfinite(v) || std::strtod(short_form.c_str(), nullptr) == v) return short_form;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
 }  // namespace
@@ -227,7 +240,7 @@ ParamValues validate_params(const ParamSpecs& specs, const nlohmann::json& given
 
 void require_in(std::string_view field, double value, const Range& range, std::string_view unit) {
   if (std::isfinite(value) && range.contains(value)) return;
-  throw ConfigError(std::string(field) + " = " + format_value(value) +
+  throw ConfigError(std::string(field) + " = " + refused_value(value) +
                     " is outside the allowed range " + range.to_string() +
                     (unit.empty() ? "" : " " + std::string(unit)));
 }
