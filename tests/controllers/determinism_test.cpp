@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -71,6 +72,12 @@ Outputs replay(Controller& c, const NominalModel& model, double Ts, const std::v
   return out;
 }
 
+std::string bits(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 // The first place where two outputs differ in a bit, or "".
 std::string first_difference(const Outputs& got, const Outputs& want) {
   if (got.probe_names != want.probe_names) return "the probe names differ";
@@ -81,11 +88,11 @@ std::string first_difference(const Outputs& got, const Outputs& want) {
     if (same(got.probes[i], want.probes[i])) continue;
     const std::size_t row = i / n;
     return "probe " + want.probe_names[i % n] + (row == 0 ? " after reset()" : " after step " + std::to_string(row - 1)) +
-           ": " + std::to_string(got.probes[i]) + " instead of " + std::to_string(want.probes[i]);
+           ": " + bits(got.probes[i]) + " instead of " + bits(want.probes[i]);
   }
   for (std::size_t k = 0; k < want.u.size(); ++k) {
     if (!same(got.u[k], want.u[k])) {
-      return "u at step " + std::to_string(k) + ": " + std::to_string(got.u[k]) + " instead of " + std::to_string(want.u[k]);
+      return "u at step " + std::to_string(k) + ": " + bits(got.u[k]) + " instead of " + bits(want.u[k]);
     }
   }
   return "";
@@ -133,6 +140,13 @@ TEST_P(EveryControllerOnEveryPlant, FreshAndResetInstancesGiveTheSameBits) {
       replay(*used, other_model(model), 10 * kTs, inputs);
       EXPECT_EQ(first_difference(replay(*used, model, kTs, inputs), in_loop), "")
           << "the used instance, run on another model and period, after reset() to this one";
+      // From the middle of the run on, so that the first sample after reset() is not at rest:
+      // on a plant that starts at 0 with an exact sensor, state latched from the first sample
+      // would otherwise look cleared.
+      const std::vector<Sample> later(inputs.begin() + kSteps / 2, inputs.end());
+      auto fresh_later = reg.controllers.create(controller, params);
+      EXPECT_EQ(first_difference(replay(*used, model, kTs, later), replay(*fresh_later, model, kTs, later)), "")
+          << "the used instance after reset(), fed the run's second half";
     }
   }
 }
