@@ -227,7 +227,7 @@ TEST_F(Cli, ListsSuitesAndParameters) {
   EXPECT_THAT(params.output, AllOf(HasSubstr("phi"), HasSubstr("m/s"), HasSubstr("range (0, inf)")));
 }
 
-// Each exit code of `compare` for its cause (README, Comparing reports): 0 nothing regressed,
+// Each exit code of `compare` for its cause (docs/cli.md, compare): 0 nothing regressed,
 // 1 a regression or what the gate cannot see (a run or a metric gone), 2 bad input.
 TEST_F(Cli, CompareExitCodes) {
   const std::string suite = write("q.json", R"({"name": "q", "controllers": ["pid"], "plants": ["li2014"],
