@@ -63,6 +63,7 @@ RunEstimate estimate_run(const Suite& s, const std::vector<Case>& cases, const R
   }
   const bool traces = !opt.traces_dir.empty();
   double in_flight = 0, held = 0;  // the largest case while simulated, and while awaiting its timing
+  double kept = 0;                 // what the trace sink keeps of every case's trace, to the end
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const long long n = steps[i];
     e.steps += n;
@@ -72,13 +73,19 @@ RunEstimate estimate_run(const Suite& s, const std::vector<Case>& cases, const R
                                            sizeof(Sample)
                                      : 0.0;
     const double csv = traces ? rows * (columns + 1) * kCsvBytesPerValue : 0.0;  // e is written, not kept
-    in_flight = std::max(in_flight, rows * columns * sizeof(double) + inputs + csv);
+    const double trace = rows * columns * sizeof(double);
+    // A trace handed over from an --isolate child is in the parent twice for a moment: the
+    // bytes from the pipe and the trace decoded from them.
+    const double returned = opt.trace_sink && opt.isolate ? trace : 0.0;
+    in_flight = std::max(in_flight, trace + returned + inputs + csv);
     held = std::max(held, inputs);
     e.trace_bytes += csv;
+    if (opt.trace_sink) kept += opt.trace_sink->kept_bytes(static_cast<long long>(rows));
   }
   const unsigned threads = worker_threads(opt, cases.size());
   const double batch = static_cast<double>(std::min(batch_size(threads), cases.size()));
-  e.memory_bytes = kBaseBytes + threads * in_flight + batch * held + static_cast<double>(cases.size()) * kReportBytesPerRun;
+  e.memory_bytes =
+      kBaseBytes + threads * in_flight + batch * held + static_cast<double>(cases.size()) * kReportBytesPerRun + kept;
   if (s.uncertainty) {
     e.memory_bytes += static_cast<double>(cases.size()) * static_cast<double>(s.uncertainty->samples) * kReportBytesPerSample;
   }

@@ -16,8 +16,9 @@ namespace ctrlbench {
 struct RunEstimate {
   std::size_t cases = 0;
   long long steps = 0;        ///< control periods of all cases
-  double memory_bytes = 0;    ///< peak resident memory of the run, an upper estimate
-  double trace_bytes = 0;     ///< CSV written for --traces or --html; 0 without
+  double memory_bytes = 0;    ///< peak resident memory of the run, an upper estimate, with
+                              ///< what RunOptions::trace_sink keeps of the traces
+  double trace_bytes = 0;     ///< CSV written for --traces; 0 without
 };
 
 struct RunLimits {
@@ -26,7 +27,8 @@ struct RunLimits {
   double disk_bytes = 0;                  ///< free space where the traces go (0: no traces)
 };
 
-/// The estimate for `cases` run with `options` (traces if `options.traces_dir` is set).
+/// The estimate for `cases` run with `options` (CSV traces if `options.traces_dir` is set, the
+/// traces kept in memory if `options.trace_sink` is).
 RunEstimate estimate_run(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
                          const RunOptions& options);
 

@@ -34,6 +34,7 @@ struct CaseOutput {
   report::Run run;
   std::vector<Sample> inputs;
   NominalModel model;
+  std::optional<Trace> trace;  // for RunOptions::trace_sink, until the runner hands it over
 };
 
 // One closed loop into `run`'s status, metrics, frequency response, steps and wall time (the
@@ -156,6 +157,7 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     }
     out.inputs = std::move(trace->inputs);
     out.model = plant->nominal();
+    if (opt.trace_sink) out.trace = std::move(trace);  // its inputs moved out above: not kept twice
   } catch (...) {  // a plugin may throw anything: an int, its own type
     run.status = "error";
     run.error = current_exception_text();
@@ -179,27 +181,81 @@ T take(const std::string& in, std::size_t& at) {
   return v;
 }
 
+// A vector of trivially copyable values: its size, then its bytes.
+template <class T>
+void put_vector(std::string& out, const std::vector<T>& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  put(out, v.size());
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+template <class T>
+std::vector<T> take_vector(const std::string& in, std::size_t& at) {
+  const auto n = take<std::size_t>(in, at);
+  if (n > (in.size() - at) / sizeof(T)) throw std::runtime_error("truncated result from the case's process");
+  std::vector<T> v(n);
+  if (n > 0) std::memcpy(v.data(), in.data() + at, n * sizeof(T));
+  at += n * sizeof(T);
+  return v;
+}
+void put_text(std::string& out, const std::string& text) {
+  put(out, text.size());
+  out += text;
+}
+std::string take_text(const std::string& in, std::size_t& at) {
+  const auto n = take<std::size_t>(in, at);
+  if (n > in.size() - at) throw std::runtime_error("truncated result from the case's process");
+  at += n;
+  return in.substr(at - n, n);
+}
+
+// A trace for the sink, its recorded inputs aside (they travel as the case's own).
+void put_trace(std::string& out, const Trace& t) {
+  for (const std::vector<double>* column : {&t.t, &t.r, &t.y, &t.u}) put_vector(out, *column);
+  put(out, t.probe_names.size());
+  for (std::size_t k = 0; k < t.probe_names.size(); ++k) {
+    put_text(out, t.probe_names[k]);
+    put_vector(out, t.probes[k]);
+  }
+  put(out, t.steps);
+  put(out, t.decimation);
+  put(out, t.diverged);
+  put(out, t.diverged_at_s);
+  put_text(out, t.cause);
+}
+Trace take_trace(const std::string& in, std::size_t& at) {
+  Trace t;
+  for (std::vector<double>* column : {&t.t, &t.r, &t.y, &t.u}) *column = take_vector<double>(in, at);
+  const auto probes = take<std::size_t>(in, at);
+  if (probes > in.size() - at) throw std::runtime_error("truncated result from the case's process");
+  for (std::size_t k = 0; k < probes; ++k) {
+    t.probe_names.push_back(take_text(in, at));
+    t.probes.push_back(take_vector<double>(in, at));
+  }
+  t.steps = take<long long>(in, at);
+  t.decimation = take<int>(in, at);
+  t.diverged = take<bool>(in, at);
+  t.diverged_at_s = take<double>(in, at);
+  t.cause = take_text(in, at);
+  return t;
+}
+
 std::string encode(const CaseOutput& o) {
-  const std::string run = report::to_json(o.run).dump();
   std::string out;
-  put(out, run.size());
-  out += run;
-  put(out, o.inputs.size());
-  out.append(reinterpret_cast<const char*>(o.inputs.data()), o.inputs.size() * sizeof(Sample));
+  put_text(out, report::to_json(o.run).dump());
+  put_vector(out, o.inputs);
   put(out, o.model);
+  put(out, o.trace.has_value());
+  if (o.trace) put_trace(out, *o.trace);
   return out;
 }
 
 CaseOutput decode(const std::string& in) {
   std::size_t at = 0;
-  const auto n = take<std::size_t>(in, at);
-  if (at + n > in.size()) throw std::runtime_error("truncated result from the case's process");
   CaseOutput o;
-  o.run = report::run_from_json(parse_json_text(in.substr(at, n), "the case's process", kReportJsonLimits));
-  at += n;
-  o.inputs.resize(take<std::size_t>(in, at));
-  for (auto& s : o.inputs) s = take<Sample>(in, at);
+  o.run = report::run_from_json(parse_json_text(take_text(in, at), "the case's process", kReportJsonLimits));
+  o.inputs = take_vector<Sample>(in, at);
   o.model = take<NominalModel>(in, at);
+  if (take<bool>(in, at)) o.trace = take_trace(in, at);
   return o;
 }
 
@@ -287,6 +343,10 @@ report::Report run_cases(const Suite& s, const std::vector<Case>& cases, const R
       CaseOutput& o = outputs[i - first];
       try {
         o = opt.isolate ? run_case_isolated(s, cases[i], reg, opt) : run_case(s, cases[i], reg, opt);
+        if (o.trace) {  // handed over on this thread, then dropped: one trace a thread is held
+          opt.trace_sink->take(cases[i].id, *o.trace);
+          o.trace.reset();
+        }
       } catch (...) {  // the isolation itself failed (fork, pipe, a truncated result)
         o.run.id = cases[i].id;
         o.run.status = "error";

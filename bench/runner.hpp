@@ -10,13 +10,30 @@
 #include "bench/progress.hpp"
 #include "bench/suite.hpp"
 #include "results/report.hpp"
+#include "sim/trace.hpp"
 
 namespace ctrlbench {
+
+/// Where the runner hands each case's trace over in memory, as the case is simulated: the
+/// caller decides what it keeps (run --html: the rows the page plots, reports/page/page_traces).
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  /// The trace of case `id` (of a Monte Carlo case, sample 0's), whatever its status. Called
+  /// from the simulation threads, several at once; not for a case without a trace (an error
+  /// before or during its simulation, a lost --isolate process, a shard's share of samples
+  /// without sample 0). With --isolate the trace comes back from the case's process first.
+  virtual void take(const std::string& id, const Trace& trace) = 0;
+  /// The bytes it keeps of a trace of `rows` rows: the run's estimate adds them up per case
+  /// (bench/run_estimate.hpp).
+  virtual double kept_bytes(long long rows) const = 0;
+};
 
 struct RunOptions {
   unsigned threads = 0;    ///< 0: the machine's cores
   std::string filter;      ///< regex on case ids
   std::string traces_dir;  ///< write each case's trace as CSV here (empty: none)
+  TraceSink* trace_sink = nullptr;  ///< hand each case's trace over here too (none: not kept)
   bool full = false;       ///< ignore the suite's `shortened` params
   bool timing = true;      ///< replay timing after the simulations
   bool isolate = false;    ///< each case's simulation and timing in a child process

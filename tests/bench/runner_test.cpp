@@ -4,12 +4,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
 #include "../common/scratch_dir.hpp"
 #include "../common/test_controllers.hpp"
+#include "bench/run_estimate.hpp"
 #include "bench/runner.hpp"
 
 namespace ctrlbench {
@@ -112,6 +116,120 @@ std::vector<double> u_column(const std::filesystem::path& csv) {
     u.push_back(std::stod(cell));
   }
   return u;
+}
+
+// Keeps every trace it is handed, whole.
+class KeepingSink final : public TraceSink {
+ public:
+  void take(const std::string& id, const Trace& trace) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_TRUE(traces.emplace(id, trace).second) << id << " handed over twice";
+  }
+  double kept_bytes(long long rows) const override { return 1e6 * static_cast<double>(rows); }
+  std::map<std::string, Trace> traces;
+
+ private:
+  std::mutex mutex_;
+};
+
+std::string csv_of(const Trace& t) {
+  std::ostringstream os;
+  t.write_csv(os);
+  return os.str();
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream is(p);
+  return std::string(std::istreambuf_iterator<char>(is), {});
+}
+
+TEST(Runner, ATraceSinkIsHandedEachCasesTraceInProcessAndFromAnIsolatedChild) {
+  static const Registries reg = testing::registries_with_test_controllers();
+  const Suite s = parse_suite({{"name", "sink"},
+                               {"controllers", {"tsm_smdo", "pid", "throwing_test"}},  // tsm_smdo has probes
+                               {"plants", {"li2014"}},
+                               {"references", {"step_1um", "sine_100hz"}},
+                               {"sim", {{"dt_s", 1e-8}, {"duration_s", 2e-4}}}},
+                              "test suite", reg);
+  const ctrlbench::testing::ScratchDir scratch("sink");
+  Progress quiet(null_stream(), false);
+  KeepingSink in_process, isolated;
+  RunOptions opt;
+  opt.threads = 2;
+  opt.timing = false;
+  opt.traces_dir = scratch.path().string();
+  opt.trace_sink = &in_process;
+  const report::Report r = run_suite(s, reg, opt, quiet);
+  opt.traces_dir.clear();
+  opt.isolate = true;
+  opt.trace_sink = &isolated;
+  run_suite(s, reg, opt, quiet);
+  ASSERT_EQ(in_process.traces.size(), 4u);  // not the throwing controller's two cases
+  for (const report::Run& run : r.runs) {
+    const auto it = in_process.traces.find(run.id);
+    if (run.status == "error") {
+      EXPECT_EQ(it, in_process.traces.end()) << run.id;
+      EXPECT_EQ(isolated.traces.count(run.id), 0u) << run.id;
+      continue;
+    }
+    ASSERT_NE(it, in_process.traces.end()) << run.id;
+    const Trace& t = it->second;
+    // The trace as --traces writes it, probes included, and the same from the child.
+    EXPECT_EQ(csv_of(t), read_text(scratch.path() / (report::file_stem(run.id) + ".csv"))) << run.id;
+    const Trace& from_child = isolated.traces.at(run.id);
+    EXPECT_EQ(csv_of(from_child), csv_of(t)) << run.id;
+    EXPECT_EQ(from_child.probe_names, t.probe_names) << run.id;
+    EXPECT_EQ(std::tie(from_child.steps, from_child.decimation, from_child.diverged, from_child.diverged_at_s,
+                       from_child.cause),
+              std::tie(t.steps, t.decimation, t.diverged, t.diverged_at_s, t.cause))
+        << run.id;
+    EXPECT_TRUE(t.inputs.empty() && from_child.inputs.empty()) << "no timing, no recorded inputs";
+  }
+  EXPECT_FALSE(in_process.traces.at("tsm_smdo/li2014/step_1um").probe_names.empty());
+}
+
+TEST(Runner, AMonteCarloCasesTraceIsSampleZerosWhetherItRunsOneSampleOrAll) {
+  static const Registries reg = testing::registries_with_test_controllers();
+  const Suite s = parse_suite({{"name", "mc"},
+                               {"controllers", {"pid"}},
+                               {"plants", {"linear2"}},
+                               {"references", {{{"name", "step"}, {"params", {{"amplitude_m", 1e-6}, {"duration_s", 2e-3}}}}}},
+                               {"sim", {{"dt_s", 1e-5}}},
+                               {"uncertainty", {{"samples", 5}, {"seed", 3}, {"plant", {{"a0", {{"uniform_rel", {0.8, 1.2}}}}}}}}},
+                              "test suite", reg);
+  Progress quiet(null_stream(), false);
+  KeepingSink all, first;
+  RunOptions opt;
+  opt.timing = false;
+  opt.trace_sink = &all;
+  run_suite(s, reg, opt, quiet);
+  std::vector<Case> cases = expand_cases(s, "");
+  for (Case& c : cases) c.samples = {0};
+  opt.trace_sink = &first;
+  run_cases(s, cases, reg, opt, quiet);
+  ASSERT_EQ(all.traces.size(), 1u);
+  ASSERT_EQ(first.traces.size(), 1u);
+  EXPECT_EQ(csv_of(first.traces.begin()->second), csv_of(all.traces.begin()->second));
+}
+
+TEST(Runner, TheEstimateCountsWhatTheTraceSinkKeeps) {
+  static const Registries reg = testing::registries_with_test_controllers();
+  const Suite s = parse_suite({{"name", "estimate"},
+                               {"controllers", {"pid", "bl_smc"}},
+                               {"plants", {"li2014"}},
+                               {"references", {"step_1um"}},
+                               {"sim", {{"dt_s", 1e-8}, {"duration_s", 1e-4}}}},
+                              "test suite", reg);
+  const std::vector<Case> cases = expand_cases(s, "");
+  RunOptions opt;
+  opt.timing = false;
+  const RunEstimate without = estimate_run(s, cases, reg, opt);
+  KeepingSink sink;
+  opt.trace_sink = &sink;
+  const RunEstimate with = estimate_run(s, cases, reg, opt);
+  // 1e4 steps a case, one row every period (fewer than 20 000): 1e6 bytes a row, two cases.
+  EXPECT_DOUBLE_EQ(with.memory_bytes - without.memory_bytes, 2 * 1e4 * 1e6);
+  EXPECT_EQ(with.trace_bytes, 0.0);  // nothing on disk
 }
 
 TEST(Runner, AutoDecimationKeepsASignalThatAlternatesEveryPeriodAlternating) {
