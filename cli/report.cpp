@@ -26,7 +26,7 @@ void add_report(CLI::App& sub, CliState& state) {
     report::check_page_directory(args->out, "--out");  // as run checks --html: before anything is simulated
     Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
     try {
-      render_html(r, reg, args->out, "", progress);
+      render_html(r, reg, args->out, progress);
     } catch (const ConfigError& e) {  // the report's suite cannot be run again
       throw ConfigError(args->in + ": " + e.what());
     }

@@ -13,9 +13,9 @@
 #include "cli/inputs.hpp"
 #include "cli/subcommand.hpp"
 #include "core/run_guard.hpp"
-#include "core/scratch.hpp"
 #include "reports/page/html_job.hpp"
 #include "reports/page/html_report.hpp"
+#include "reports/page/page_traces.hpp"
 #include "reports/summary.hpp"
 
 namespace ctrlbench::cli {
@@ -40,18 +40,18 @@ int run_command(const Registries& reg, RunArgs args) {
   Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
   std::cerr << "suite " << suite.name << " (" << suite.source << "), dt = " << suite.sim.dt_s << " s"
             << (args.options.full ? ", full length" : "") << "\n";
-  // Without --traces, the page's traces are temporary, in a directory of the run's own made
-  // below; until then this name stands for it in the estimates.
-  const bool page_traces = !args.html.empty() && args.options.traces_dir.empty();
-  if (page_traces) args.options.traces_dir = (std::filesystem::path(args.html) / ".traces").string();
   if (!args.shard.empty() && !args.html.empty()) {
     throw ConfigError("--html: not with --shard (merge the shards, then ctrlbench report MERGED --out DIR)");
   }
+  // The page's traces are handed over in memory as the cases run (the rows its figures plot,
+  // counted in the estimate); --traces writes them as CSV besides.
+  std::optional<report::PageTraceSink> page_traces;
+  if (!args.html.empty()) args.options.trace_sink = &page_traces.emplace();
   if (args.list_shards > 0) {
     write_shard_plan(std::cout, suite, reg, args.options, args.list_shards);
     return 0;
   }
-  check_run_targets({args.out, page_traces ? "" : args.options.traces_dir, suite.source});
+  check_run_targets({args.out, args.options.traces_dir, suite.source});
   if (!args.html.empty()) report::check_page_directory(args.html, "--html");
   const RunEstimate estimate = estimate_run(
       suite, args.shard.empty() ? expand_cases(suite, args.options.filter)
@@ -67,19 +67,13 @@ int run_command(const Registries& reg, RunArgs args) {
                            : "ctrlbench: crashed during the run; no report was written. If a plugin is at fault, "
                              "rerun with --isolate: each case then runs in its own process, one that crashes ends "
                              "as crashed and the suite goes on.");
-  std::optional<ScratchPath> page_scratch;  // removed on every way out, an interrupt included
-  if (page_traces) {
-    // By mkdtemp: a .traces of the user's would be written into, through a symlink, and removed.
-    page_scratch.emplace(make_scratch_directory(args.html, ".traces"));
-    args.options.traces_dir = page_scratch->path().string();
-  }
   const report::Report r = args.shard.empty() ? run_suite(suite, reg, args.options, progress)
                                               : run_shard(suite, reg, args.options, parse_shard_spec(args.shard), progress);
   report::write_atomically(r, args.out);
   report::write_summary(std::cout, r);
   std::cout << "\nreport: " << args.out << "\n";
   if (!args.html.empty()) {
-    render_html(r, reg, args.html, args.options.traces_dir, progress);
+    render_html(r, reg, args.html, page_traces->release());
     std::cout << "page: " << (std::filesystem::path(args.html) / "index.html").string() << "\n";
   }
   return 0;

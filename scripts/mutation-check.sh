@@ -50,7 +50,7 @@ mutation timing-keeps-worst-replay sim/timing.cpp '^(Timing|Runner)\.' \
   's/\Qif (best.empty() || p999 < quantile(best, 0.999)) best = ns;\E/if (best.empty() || p999 > quantile(best, 0.999)) best = ns;/'
 mutation even-trace-decimation bench/runner.cpp '^(Runner|Simulate)\.' \
   's/\Qstd::max(1LL, steps \/ kTraceRows) | 1)\E/std::max(1LL, steps \/ kTraceRows))/'
-mutation even-plot-stride reports/page/html_report.cpp '^(PlotStride|Figure|Report)\.' \
+mutation even-plot-stride reports/page/page_traces.cpp '^(PlotStride|Figure|Report)\.' \
   's/\Qstd::max(1LL, rows \/ 2000) | 1)\E/std::max(1LL, rows \/ 2000))/'
 mutation max-error-signed metrics/metrics.cpp '^(Metrics|Simulate)\.' \
   's/\Qif (a > max_abs_) {\E\n(\s*)\Qmax_abs_ = a;\E/if (e > max_abs_) {\n$1max_abs_ = e;/'

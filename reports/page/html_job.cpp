@@ -1,57 +1,97 @@
 #include "reports/page/html_job.hpp"
 
-#include <sstream>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "bench/runner.hpp"
-#include "core/atomic_file.hpp"
-#include "core/scratch.hpp"
 #include "reports/page/html_report.hpp"
 #include "sim/hysteresis_loop.hpp"
 
 namespace ctrlbench {
+namespace {
 
-void render_html(const report::Report& r, const Registries& reg, const std::filesystem::path& out_dir,
-                 const std::string& traces_dir, Progress& progress) {
-  namespace fs = std::filesystem;
+// The report's suite parsed again, and how it was run.
+struct SuiteAsRun {
+  Suite suite;
+  bool full = false;
+  std::string filter;
+};
+
+SuiteAsRun suite_as_run(const report::Report& r, const Registries& reg) {
   nlohmann::json suite_json = r.suite;
   const nlohmann::json as_run = suite_json.value("as_run", nlohmann::json::object());
   suite_json.erase("as_run");
-  const Suite suite = parse_suite(suite_json, "the report's suite", reg);
-  bool full = false;
-  std::string filter;
+  SuiteAsRun s{parse_suite(suite_json, "the report's suite", reg), false, {}};
   try {
-    full = as_run.value("full", false);
-    filter = as_run.value("filter", std::string());
+    s.full = as_run.value("full", false);
+    s.filter = as_run.value("filter", std::string());
   } catch (const nlohmann::json::exception& e) {  // a report written by hand, or edited
     throw ConfigError(std::string("the report's suite.as_run: ") + e.what());
   }
+  return s;
+}
 
-  // What the page reads but does not keep (the runs' traces when the run wrote none, each
-  // plant's hysteresis loop) goes to a directory of its own, made by mkdtemp: never into one
-  // of the user's (an existing .traces, the run's --traces), never through a planted symlink,
-  // and removed on every way out, an interrupt included. The figures keep what they show,
-  // decimated, and the page stays a few MB.
-  const ScratchPath scratch(make_scratch_directory(out_dir, ".traces"));
-  report::HtmlInputs in;
-  in.traces_dir = traces_dir.empty() ? scratch.path() : fs::path(traces_dir);
-  if (traces_dir.empty()) {
-    RunOptions opt;
-    opt.traces_dir = scratch.path().string();
-    opt.timing = false;
-    opt.full = full;
-    opt.filter = filter;
-    run_suite(suite, reg, opt, progress);
-  }
-  // Figure 1 for every plant of the suite: 0 → 10 V → 0 at 1 Hz, the loop of the 40th period.
-  for (const ComponentSpec& p : suite.plants) {
-    auto plant = reg.plants.create(p.name, effective_params(p, full));
+// Figure 1 for every plant of the suite: 0 → 10 V → 0 at 1 Hz, the loop of the 40th period.
+std::vector<std::pair<std::string, report::PlotTrace>> hysteresis_loops(const SuiteAsRun& s, const Registries& reg) {
+  std::vector<std::pair<std::string, report::PlotTrace>> loops;
+  for (const ComponentSpec& p : s.suite.plants) {
+    auto plant = reg.plants.create(p.name, effective_params(p, s.full));
     const HysteresisLoop loop = measure_hysteresis_loop(*plant, 10.0, 1.0, 1e-5, 10);
-    const fs::path csv = scratch.path() / ("hysteresis_" + report::file_stem(p.display()) + ".csv");
-    std::ostringstream os;
-    loop.trace.write_csv(os, loop.last_period_begin);
-    write_file_atomically(csv, os.str());
-    in.hysteresis.push_back({p.display(), csv});
+    loops.emplace_back(p.display(), report::plot_rows(loop.trace, 1, loop.last_period_begin));
   }
+  return loops;
+}
+
+// The traces of `runs` (one reference's), simulated again: the cases of `cases` with their
+// ids, of a Monte Carlo case sample 0 only, without timing, handed over in memory.
+report::PlotTraces simulate_traces(const SuiteAsRun& s, const std::vector<Case>& cases,
+                                   const std::vector<const report::Run*>& runs, const Registries& reg,
+                                   Progress& progress) {
+  std::set<std::string> ids;
+  for (const report::Run* run : runs) ids.insert(run->id);
+  std::vector<Case> chosen;
+  for (const Case& c : cases) {
+    if (ids.count(c.id) == 0) continue;
+    chosen.push_back(c);
+    if (s.suite.uncertainty) chosen.back().samples = {0};
+  }
+  if (chosen.empty()) return {};
+  report::PageTraceSink sink;
+  RunOptions opt;
+  opt.timing = false;
+  opt.full = s.full;
+  opt.filter = s.filter;
+  opt.trace_sink = &sink;
+  run_cases(s.suite, chosen, reg, opt, progress);
+  return sink.release();
+}
+
+}  // namespace
+
+void render_html(const report::Report& r, const Registries& reg, const std::filesystem::path& out_dir,
+                 report::PlotTraces traces) {
+  const SuiteAsRun s = suite_as_run(r, reg);
+  report::HtmlInputs in;
+  in.traces = [&traces](const std::vector<const report::Run*>& runs) {
+    report::PlotTraces of_runs;
+    for (const report::Run* run : runs) {
+      if (auto node = traces.extract(run->id)) of_runs.insert(std::move(node));
+    }
+    return of_runs;
+  };
+  in.hysteresis = hysteresis_loops(s, reg);
+  report::write_html_report(r, in, out_dir);
+}
+
+void render_html(const report::Report& r, const Registries& reg, const std::filesystem::path& out_dir,
+                 Progress& progress) {
+  const SuiteAsRun s = suite_as_run(r, reg);
+  const std::vector<Case> cases = expand_cases(s.suite, s.filter);
+  report::HtmlInputs in;
+  in.traces = [&](const std::vector<const report::Run*>& runs) { return simulate_traces(s, cases, runs, reg, progress); };
+  in.hysteresis = hysteresis_loops(s, reg);
   report::write_html_report(r, in, out_dir);
 }
 

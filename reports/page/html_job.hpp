@@ -1,23 +1,29 @@
 #pragma once
 /// @file
-/// `ctrlbench report` and `run --html`: gathers what the page needs (each run's trace, each
-/// plant's hysteresis loop) and renders it with reports/html_report.
+/// `run --html` and `ctrlbench report`: gathers what the page needs (each run's trace, each
+/// plant's hysteresis loop), in memory, and renders it with reports/page/html_report.
 
 #include <filesystem>
-#include <string>
 
 #include "bench/progress.hpp"
 #include "bench/suite.hpp"
+#include "reports/page/page_traces.hpp"
 #include "results/report.hpp"
 
 namespace ctrlbench {
 
-/// Writes `out_dir/index.html` (report::write_html_report). Traces come from `traces_dir` when
-/// given (the run wrote them); otherwise the report's suite is simulated again, without
-/// timing, into a temporary directory (`out_dir/.traces.XXXXXX`, removed when the page is
-/// drawn): results are deterministic, so the traces are the report's. `out_dir` must exist
+/// The page of a run that has just ended (run --html): `out_dir/index.html` from the traces
+/// the run handed over (`traces`, by run id: report::PageTraceSink), each reference's dropped
+/// once its figures are drawn, and each plant's hysteresis loop. `out_dir` must exist
 /// (report::check_page_directory).
 void render_html(const report::Report& r, const Registries& registries, const std::filesystem::path& out_dir,
-                 const std::string& traces_dir, Progress& progress);
+                 report::PlotTraces traces);
+
+/// The page of a report read back (ctrlbench report). A report carries no traces, so those
+/// the page draws are simulated again, in memory, one reference's runs at a time: each run's
+/// case, without timing, and of a Monte Carlo case only sample 0 (the sample whose trace a
+/// run keeps). Results are deterministic, so the traces are the run's.
+void render_html(const report::Report& r, const Registries& registries, const std::filesystem::path& out_dir,
+                 Progress& progress);
 
 }  // namespace ctrlbench

@@ -10,11 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 
 namespace ctrlbench::report {
 namespace {
@@ -38,36 +35,14 @@ std::string html_escape(const std::string& s) {
   return out;
 }
 
-// The columns of a trace CSV (t_s, r_m, y_m, e_m, u_v, ...) a page plots, every `stride`-th row.
+// The columns of a trace a page plots (t_s, r_m, y_m, e_m, u_v).
 struct TraceColumns {
   std::vector<double> t, r, y, e, u;
 };
 
-long long count_rows(const fs::path& csv) {
-  std::ifstream is(csv);
-  long long n = -1;  // the header
-  std::string line;
-  while (std::getline(is, line)) ++n;
-  return std::max(0LL, n);
-}
-
-TraceColumns read_trace(const fs::path& csv, int stride) {
-  std::ifstream is(csv);
-  std::string line;
-  std::getline(is, line);  // the header
-  TraceColumns c;
-  for (long long row = 0; std::getline(is, line); ++row) {
-    if (row % stride != 0) continue;
-    double v[5];
-    const char* at = line.c_str();
-    for (double& x : v) {
-      char* end = nullptr;
-      x = std::strtod(at, &end);
-      if (end == at) throw std::runtime_error(csv.string() + ": row " + std::to_string(row + 1) + " is not numbers");
-      at = *end == ',' ? end + 1 : end;
-    }
-    for (auto [col, x] : {std::pair{&c.t, v[0]}, {&c.r, v[1]}, {&c.y, v[2]}, {&c.e, v[3]}, {&c.u, v[4]}}) col->push_back(x);
-  }
+TraceColumns columns_of(const PlotTrace& p) {
+  TraceColumns c{p.t, p.r, p.y, std::vector<double>(p.t.size()), p.u};
+  for (std::size_t i = 0; i < c.e.size(); ++i) c.e[i] = p.y[i] - p.r[i];
   return c;
 }
 
@@ -199,10 +174,6 @@ void write_monte_carlo(const Report& r, const std::vector<const Run*>& runs, Col
 
 }  // namespace
 
-// Odd, so that a signal alternating every sample (a sampled sliding mode's u) shows as the
-// band it is, not as one of its two values.
-int plot_stride(long long rows) { return static_cast<int>(std::max(1LL, rows / 2000) | 1); }
-
 void check_page_directory(const fs::path& out_dir, const std::string& option) {
   check_result_directory(out_dir, option);
   // The page's own names inside it: a symlinked fig/ would take every figure elsewhere.
@@ -239,6 +210,7 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
     body << "<section><h2>" << html_escape(ref) << "</h2>\n<table><tr><th>run</th><th>status</th>";
     for (std::string_view key : columns) body << "<th>" << html_escape(metric(key).header) << "</th>";
     body << "<th>p50 ns</th><th>p99.9 ns</th><th>budget</th></tr>\n";
+    const PlotTraces traces = in.traces ? in.traces(runs) : PlotTraces{};
     std::vector<Curve> curves;
     double dwell = 0.0;
     double step_start = 0.0, settle_max = 0.0;  // the step's instant and its slowest settling, s
@@ -258,11 +230,11 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
       for (std::string_view key : columns) body << "<td>" << cell(*run, key) << "</td>";
       body << "<td>" << p50 << "</td><td>" << p999 << "</td><td class=\"" << verdict << "\">" << verdict
            << "</td></tr>\n";
-      const fs::path csv = in.traces_dir / (file_stem(run->id) + ".csv");
-      if (!fs::exists(csv)) continue;
+      const auto trace = traces.find(run->id);
+      if (trace == traces.end()) continue;
       std::string title = row_label(*run);
       if (run->status != "ok") title += " (" + run->status + ")";
-      curves.push_back({title, colour_of(controller), read_trace(csv, plot_stride(count_rows(csv)))});
+      curves.push_back({title, colour_of(controller), columns_of(trace->second)});
       if (stairs && run->params.contains("reference")) dwell = run->params["reference"].value("dwell_s", 0.0);
       const auto settle = run->metrics.find("settling_time_s");
       if (settle != run->metrics.end() && std::isfinite(settle->second)) {
@@ -320,9 +292,8 @@ void write_html_report(const Report& r, const HtmlInputs& in, const fs::path& ou
   }
 
   // Figure 1: the open-loop hysteresis loop of each plant.
-  for (const auto& [plant, csv] : in.hysteresis) {
+  for (const auto& [plant, loop] : in.hysteresis) {
     const std::string stem = "hysteresis_" + file_stem(plant);
-    const TraceColumns loop = read_trace(csv, 1);
     Figure f;
     f.title = "open-loop hysteresis of " + plant + ", 1 Hz (Figure 1)";
     f.xlabel = "input voltage u (V)";

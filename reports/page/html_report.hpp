@@ -7,18 +7,24 @@
 /// are drawn by gnuplot (SVG terminal); the page opens from disk, with no network.
 
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "reports/page/page_traces.hpp"
 #include "results/report.hpp"
 
 namespace ctrlbench::report {
 
 struct HtmlInputs {
-  /// Directory of the runs' traces, `file_stem(id).csv` (t_s, r_m, y_m, e_m, u_v, ...).
-  std::filesystem::path traces_dir;
-  /// Per plant label, a CSV of its open-loop hysteresis loop (columns t_s, r_m, y_m, e_m, u_v).
-  std::vector<std::pair<std::string, std::filesystem::path>> hysteresis;
+  /// The traces of one reference's runs as the page plots them, by run id (a run without one
+  /// gets no curve; empty function: no run has one). Asked once a reference, in the page's
+  /// order, so that a caller that simulates them (ctrlbench report) holds one reference's
+  /// traces at a time.
+  std::function<PlotTraces(const std::vector<const Run*>& runs)> traces;
+  /// Per plant label, its open-loop hysteresis loop (u the input, y the output).
+  std::vector<std::pair<std::string, PlotTrace>> hysteresis;
 };
 
 /// Throws ConfigError (naming `option`, the path and the cause) unless the page can be written
@@ -31,8 +37,5 @@ void check_page_directory(const std::filesystem::path& out_dir, const std::strin
 /// symlink (checked as above first). Throws std::runtime_error when gnuplot is missing or
 /// fails, ConfigError for a target that is not a regular file.
 void write_html_report(const Report& r, const HtmlInputs& in, const std::filesystem::path& out_dir);
-
-/// Plot points a trace of `rows` rows keeps: every `stride`-th row, about 2000 of them; odd.
-int plot_stride(long long rows);
 
 }  // namespace ctrlbench::report

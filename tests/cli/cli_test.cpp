@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <utility>
@@ -13,6 +14,7 @@
 
 #include "../common/csv_line.hpp"
 #include "../common/ctrlbench_command.hpp"
+#include "../common/have_tool.hpp"
 #include "../common/scratch_dir.hpp"
 #include "bench/builtin_suites.hpp"
 #include "bench/builtins.hpp"
@@ -84,6 +86,67 @@ TEST_F(Cli, BadSuitesExitWith2AndWriteNoReport) {
   EXPECT_EQ(filter.code, 2);
   EXPECT_EQ(filter.output, "ctrlbench: built-in suite li2014: no case to run matches --filter \"nothing_matches\"\n");
   EXPECT_FALSE(fs::exists(report()));
+}
+
+// The files of a page directory, by path relative to it, with their bytes.
+std::map<std::string, std::string> page_files(const fs::path& page) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(page)) {
+    if (!e.is_regular_file()) continue;
+    std::ifstream is(e.path(), std::ios::binary);
+    files[fs::relative(e.path(), page).string()] = std::string(std::istreambuf_iterator<char>(is), {});
+  }
+  return files;
+}
+
+// The same files with the same bytes; a difference is named by its file, not printed.
+void expect_same_pages(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b,
+                       const std::string& what) {
+  std::vector<std::string> names_a, names_b;
+  for (const auto& [name, bytes] : a) names_a.push_back(name);
+  for (const auto& [name, bytes] : b) names_b.push_back(name);
+  ASSERT_EQ(names_a, names_b) << what;
+  for (const auto& [name, bytes] : a) EXPECT_TRUE(bytes == b.at(name)) << what << ": " << name << " differs";
+}
+
+// run --html draws the traces its run handed over in memory, report simulates them again (for a
+// Monte Carlo case, sample 0 only): the two pages are the same, byte for byte, and neither
+// leaves a file beside index.html and fig/*.svg; an --isolate run's traces come back from its
+// children with the same figures.
+TEST_F(Cli, ThePageOfARunIsThePageOfItsReport) {
+  if (!ctrlbench::testing::have_tool("gnuplot")) GTEST_SKIP() << "gnuplot is not installed (apt-get install gnuplot-nox)";
+  const std::string suites[] = {
+      R"({"name": "page", "controllers": ["tsm_smdo", "pid"], "plants": ["li2014"],
+          "references": ["step_1um", "sine_100hz"], "sim": {"dt_s": 1e-8, "duration_s": 2e-4}})",
+      R"({"name": "mc", "controllers": ["pid", "bl_smc"], "plants": ["linear2"],
+          "references": [{"name": "step", "params": {"amplitude_m": 1e-6, "duration_s": 2e-3}}], "sim": {"dt_s": 1e-5},
+          "uncertainty": {"samples": 4, "seed": 3, "plant": {"a0": {"uniform_rel": [0.8, 1.2]}}}})"};
+  for (const std::string& text : suites) {
+    const std::string suite = write("suite.json", text);
+    for (const char* page : {"run_page", "report_page", "isolated_page"}) fs::remove_all(scratch_.path() / page);
+    const Result ran = run_ctrlbench("run " + suite + " --no-timing -o " + report() + " --html " + scratch_.file("run_page"));
+    ASSERT_EQ(ran.code, 0) << ran.output;
+    EXPECT_THAT(ran.output, HasSubstr(", traces 0 B\n")) << "the page's traces are not written to disk";
+    const Result drawn = run_ctrlbench("report " + report() + " --out " + scratch_.file("report_page"));
+    ASSERT_EQ(drawn.code, 0) << drawn.output;
+    const auto from_run = page_files(scratch_.path() / "run_page");
+    EXPECT_GT(from_run.size(), 8u) << text;
+    EXPECT_EQ(from_run.count("fig/step_1um_y.svg") + from_run.count("fig/step_y.svg"), 1u) << text;
+    expect_same_pages(from_run, page_files(scratch_.path() / "report_page"), "run --html and report, " + text);
+    for (const auto& [name, bytes] : from_run) {
+      EXPECT_TRUE(name == "index.html" || (name.rfind("fig/", 0) == 0 && name.find('/', 4) == std::string::npos &&
+                                           name.size() > 8 && name.compare(name.size() - 4, 4, ".svg") == 0))
+          << name << ": left in the page";
+    }
+    const Result isolated = run_ctrlbench("run " + suite + " --no-timing --isolate -o " + scratch_.file("isolated.json") +
+                                          " --html " + scratch_.file("isolated_page"));
+    ASSERT_EQ(isolated.code, 0) << isolated.output;
+    auto from_children = page_files(scratch_.path() / "isolated_page");
+    auto without_index = from_run;
+    from_children.erase("index.html");  // its context differs: another run, another date
+    without_index.erase("index.html");
+    expect_same_pages(without_index, from_children, "run --html and run --isolate --html, " + text);
+  }
 }
 
 TEST_F(Cli, RunsASuiteWritesTheReportAndTraces) {

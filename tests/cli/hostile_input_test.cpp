@@ -96,12 +96,15 @@ std::string read_all(const fs::path& p) {
 
 bool have_gnuplot() { return ctrlbench::testing::have_tool("gnuplot"); }
 
-// The directory the page's traces are written to while it is made (.traces.XXXXXX in it), or
-// an empty path when there is none.
-fs::path traces_scratch(const fs::path& page) {
+// A scratch entry of ctrlbench's in the page directory or its fig/ (a name that starts with a
+// dot: .traces.XXXXXX before the page's traces were kept in memory, a figure's .figure.XXXXXX),
+// or an empty path when there is none.
+fs::path page_scratch(const fs::path& page) {
   std::error_code none;
-  for (auto it = fs::directory_iterator(page, none); it != fs::directory_iterator(); it.increment(none)) {
-    if (it->path().filename().string().rfind(".traces", 0) == 0) return it->path();
+  for (const fs::path& dir : {page, page / "fig"}) {
+    for (auto it = fs::directory_iterator(dir, none); it != fs::directory_iterator(); it.increment(none)) {
+      if (it->path().filename().string().rfind(".", 0) == 0) return it->path();
+    }
   }
   return {};
 }
@@ -446,8 +449,8 @@ TEST_F(Hostile, LabelsThatFoldToOneFileNameGetDistinctFiles) {
   EXPECT_EQ(output_figures, 2u);  // one per reference
 }
 
-// A case hangs in its --isolate child; the run is signalled while the child runs and the
-// page's traces directory (scratch) exists.
+// A case hangs in its --isolate child; the run is signalled while the child runs, after the
+// first case's trace was handed over (in memory: the page makes no scratch directory for it).
 TEST_F(Hostile, AnInterruptRemovesScratchKillsTheCasesProcessAndKeepsTheOldReport) {
   write("hang.json", quick_suite({{"controllers", R"(["pid", "test_looping"])"}}));
   const std::pair<int, int> signals[] = {{SIGINT, 130}, {SIGTERM, 143}, {SIGKILL, -1}};
@@ -463,12 +466,11 @@ TEST_F(Hostile, AnInterruptRemovesScratchKillsTheCasesProcessAndKeepsTheOldRepor
       }
     } reaper{pid};
     pid_t child = 0;
-    // The second case's child: the first (pid) has written its trace, the looping one hangs.
+    // The second case's child: the first (pid) is done, the looping one hangs.
     ASSERT_TRUE(eventually([&] {
-      const fs::path traces = traces_scratch(dir_ / "page");
-      return !traces.empty() && fs::exists(traces / "pid__li2014__step_1um.csv") &&
-             read_all(dir_ / "out.txt").find("pid/li2014/step_1um") != std::string::npos && (child = live_child_of(pid)) != 0;
+      return read_all(dir_ / "out.txt").find("pid/li2014/step_1um") != std::string::npos && (child = live_child_of(pid)) != 0;
     }, 60)) << read_all(dir_ / "out.txt");
+    EXPECT_EQ(page_scratch(dir_ / "page").string(), "") << sig;
     ::kill(pid, sig);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -476,7 +478,7 @@ TEST_F(Hostile, AnInterruptRemovesScratchKillsTheCasesProcessAndKeepsTheOldRepor
     if (code > 0) {
       ASSERT_TRUE(WIFEXITED(status)) << sig;
       EXPECT_EQ(WEXITSTATUS(status), code) << read_all(dir_ / "out.txt");
-      EXPECT_EQ(traces_scratch(dir_ / "page").string(), "") << sig;
+      EXPECT_EQ(page_scratch(dir_ / "page").string(), "") << sig;
     } else {
       EXPECT_TRUE(WIFSIGNALED(status));
     }

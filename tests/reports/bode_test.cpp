@@ -51,7 +51,7 @@ TEST(BodePlot, AStepSineReferenceGetsGainAndPhaseACurvePerController) {
   Report r;
   r.suite = {{"name", "frf"}};
   r.runs = {first_order("pid", 50.0, 0), first_order("pid", 50.0, 1), first_order("adrc", 200.0, 0)};
-  write_html_report(r, HtmlInputs{out / "no_traces", {}}, out);
+  write_html_report(r, HtmlInputs{}, out);
   const std::string html = read(out / "index.html");
   EXPECT_NE(html.find("fig/frf_bode_gain.svg"), std::string::npos);
   EXPECT_NE(html.find("fig/frf_bode_phase.svg"), std::string::npos);
@@ -76,7 +76,7 @@ TEST(BodePlot, NoFrequencyResponseNoBodePlot) {
   step.id = "pid/stage/step";
   step.status = "ok";
   r.runs = {step};
-  write_html_report(r, HtmlInputs{out / "no_traces", {}}, out);
+  write_html_report(r, HtmlInputs{}, out);
   EXPECT_EQ(read(out / "index.html").find("bode"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "fig" / "step_bode_gain.svg"));
 }

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "reports/page/html_report.hpp"
+#include "reports/page/page_traces.hpp"
 
 namespace ctrlbench::report {
 namespace {
