@@ -4,7 +4,8 @@
 /// tables, per reference the outputs over the reference, the tracking error (linear and log
 /// magnitude) and the control signal of every controller, the open-loop hysteresis loop
 /// (Figure 1), a per-step timing CDF per controller with the budget, and the context. Plots
-/// are drawn by gnuplot (SVG terminal); the page opens from disk, with no network.
+/// are drawn by gnuplot (SVG terminal); the page opens from disk, with no network. Its parts
+/// are listed in reports/page/page_parts.hpp, each written by a file of its own.
 
 #include <filesystem>
 #include <functional>

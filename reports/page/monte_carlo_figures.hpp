@@ -3,7 +3,7 @@
 /// What the page draws of one reference's Monte Carlo runs: per metric the distribution over
 /// the samples of each run (its empirical CDF), the win-rate matrix of the controllers on the
 /// same plants, and a metric against the drawn parameter that moves it most. The data is
-/// computed here and tested; reports/page/html_report.cpp only places it.
+/// computed here and tested; reports/page/monte_carlo_section.cpp only places it.
 
 #include <functional>
 #include <optional>

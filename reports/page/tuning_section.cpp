@@ -1,0 +1,44 @@
+#include <cmath>
+#include <cstdio>
+
+#include "reports/page/html_text.hpp"
+#include "reports/page/page_parts.hpp"
+#include "reports/page/tuning_figure.hpp"
+
+namespace ctrlbench::report {
+namespace {
+
+std::string cost_text(double cost, bool feasible) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.4g", cost);
+  return std::isnan(cost) ? std::string("none feasible") : std::string(buf) + (feasible ? "" : " (infeasible)");
+}
+
+// A controller's tuned gains and cost beside those it started from, and what it took.
+void write_tuned_row(const TunedRow& t, std::ostream& body) {
+  char wall[32];
+  std::snprintf(wall, sizeof wall, "%.1f s", t.wall_s);
+  body << "<tr><td>" << html_escape(t.controller) << "</td><td style=\"text-align:left\">" << html_escape(t.params)
+       << "</td><td>" << cost_text(t.cost, t.feasible) << "</td><td style=\"text-align:left\">"
+       << html_escape(t.start_params) << "</td><td>" << cost_text(t.start_cost, t.start_feasible) << "</td><td>"
+       << t.evaluations << " of " << t.budget << "</td><td>" << wall << "</td></tr>\n";
+}
+
+}  // namespace
+
+void write_tuning_section(const Report& r, const Page& page) {
+  const std::vector<TunedRow> tuned = tuned_rows(r.suite);
+  if (tuned.empty()) return;
+  page.body << "<section><h2>Tuning</h2>\n";
+  const Figure convergence = convergence_figure(r.suite, page.colour_of);
+  if (!convergence.series.empty()) {
+    page.draw(convergence, "tuning_convergence.svg");
+    page.body << figure_tag("tuning_convergence.svg", "tuning convergence") << "\n";
+  }
+  page.body << "<table><tr><th>controller</th><th>tuned</th><th>training cost</th><th>start</th>"
+            << "<th>training cost</th><th>evaluations</th><th>wall time</th></tr>\n";
+  for (const TunedRow& t : tuned) write_tuned_row(t, page.body);
+  page.body << "</table></section>\n";
+}
+
+}  // namespace ctrlbench::report
