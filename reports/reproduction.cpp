@@ -55,14 +55,8 @@ std::string num(double v, const char* f, double scale = 1.0, const char* missing
 // A settling time: NaN means the run never stayed in the band.
 std::string settling(double v) { return num(v, "%.3f ms", 1e3, "does not settle"); }
 
-}  // namespace
-
-void write_reproduction(std::ostream& os, const Report& r, const std::string& report_path) {
-  const Run* probe = find(r, "tsm_smdo", "li2014", "step_1um");
-  if (!probe || !find(r, "tsm_smdo", "li2014_literal", "step_1um")) {
-    throw std::runtime_error(report_path + ": no tsm_smdo runs on li2014 and li2014_literal; run the "
-                             "`reproduction` suite (ctrlbench run reproduction)");
-  }
+// The title, the commands that regenerate the document, and what the run was.
+void write_header(std::ostream& os, const Report& r, const Run& probe) {
   const auto& c = r.context;
   os << "# Reproducing Li & Yang 2014 with ctrlbench\n\n"
      << "Generated from a report of the built-in `reproduction` suite (`suites/reproduction.json`):\n\n"
@@ -70,12 +64,15 @@ void write_reproduction(std::ostream& os, const Report& r, const std::string& re
      << "build/bench/ctrlbench reproduce reports/reproduction.json -o docs/reproduction.md\n```\n\n"
      << "Run on " << c.value("date", "?") << ", " << c.value("cpu", "?") << ", ctrlbench "
      << c.value("ctrlbench_version", "?") << " (" << c.value("git_sha", "?") << "). TSM+SMDO with Table 2's gains, "
-     << "control period " << num(probe->dt_s, "%g") << " s, plant integrator `" << probe->integrator
+     << "control period " << num(probe.dt_s, "%g") << " s, plant integrator `" << probe.integrator
      << "` (exact discretisation), ideal sensor and amplifier as in the paper.\n\n"
      << "Columns: **li2014** reads Table 1 as coefficients (2ξωn = 1.2315e4 1/s, ωn² = 1.2225e6 1/s², "
      << "ctrlbench's default); **literal** reads it as printed (ξ = 1.2315e4, ωn = 1.2225e6 rad/s); "
      << "**as printed** runs eq. (9) and (12) as printed, on li2014.\n\n";
+}
 
+// Table 3 beside each model's settling time and overshoot, and where the other readings end.
+void write_table3(std::ostream& os, const Report& r) {
   os << "## Table 3: step responses\n\n"
      << "| step | 1 % settling, paper | li2014 | literal | as printed | overshoot, paper | li2014 | literal | as printed |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
@@ -95,7 +92,10 @@ void write_reproduction(std::ostream& os, const Report& r, const std::string& re
      << num(1e-6 + metric(lit1, "steady_state_error_m"), "%.2f µm", 1e6)
      << " of the 1 µm step (mean of the last 10 %), the as-printed equations at "
      << num(1e-6 + metric(pr1, "steady_state_error_m"), "%.2f µm", 1e6) << ".\n\n";
+}
 
+// Table 4 beside each model's tracking errors.
+void write_table4(std::ostream& os, const Report& r) {
   os << "## Table 4: sine tracking, 4 µm peak-to-peak\n\n"
      << "| sine | paper \"RMSE (µm)\" | paper max error (µm) | li2014 RMSE (µm) | li2014 MSE (µm²) | li2014 max error (µm) "
      << "| literal RMSE (µm) | literal max error (µm) |\n|---|---|---|---|---|---|---|---|\n";
@@ -108,9 +108,11 @@ void write_reproduction(std::ostream& os, const Report& r, const std::string& re
        << num(metric(a, "max_abs_error_m"), "%.3g", 1e6) << " | " << num(metric(b, "rmse_m"), "%.3g", 1e6) << " | "
        << num(metric(b, "max_abs_error_m"), "%.3g", 1e6) << " |\n";
   }
-  const Run* s20 = find(r, "tsm_smdo", "li2014", "sine_20hz");
-  const Run* step1 = probe;
+}
 
+// The differences in the model: Table 1's reading, the errata, the settling time, the units
+// of Table 4. `step1`: li2014's 1 µm step.
+void write_model_differences(std::ostream& os, const Run* step1) {
   os << R"(
 ## What differs, and why
 
@@ -140,7 +142,13 @@ of the max error beside them (5 Hz: (2.1021e-4)²/2 = 2.2e-8 against 1.3791e-8; 
 0.0515²/2 = 1.3e-3 against 0.0012), which is what the mean of e² over a sinusoidal error
 gives: the column is in µm², not µm. ctrlbench prints both its RMSE and its MSE.
 
-**Sine errors.** ctrlbench's tracking errors are orders of magnitude below the paper's
+)";
+}
+
+// The differences in the simulation: the sine errors, the period, what the paper leaves out.
+void write_simulation_differences(std::ostream& os, const Report& r, const Run* step1) {
+  const Run* s20 = find(r, "tsm_smdo", "li2014", "sine_20hz");
+  os << R"(**Sine errors.** ctrlbench's tracking errors are orders of magnitude below the paper's
 (20 Hz: max )" << num(metric(s20, "max_abs_error_m"), "%.3g µm", 1e6)
      << R"( against ±0.0019 µm). The error is dominated by the first samples: the sine starts
 at r = 0 with ṙ(0) = 2π·f·2 µm while the plant is at rest. The exact discretisation, the
@@ -164,6 +172,21 @@ suite with another `sim.dt_s`.
 the integrator and the period (exact discretisation, 1e-8 s); voltage and sensor limits
 (none, as in the paper: the paper bounds neither, and its gains ask for hundreds of kilovolts).
 )";
+}
+
+}  // namespace
+
+void write_reproduction(std::ostream& os, const Report& r, const std::string& report_path) {
+  const Run* probe = find(r, "tsm_smdo", "li2014", "step_1um");
+  if (!probe || !find(r, "tsm_smdo", "li2014_literal", "step_1um")) {
+    throw std::runtime_error(report_path + ": no tsm_smdo runs on li2014 and li2014_literal; run the "
+                             "`reproduction` suite (ctrlbench run reproduction)");
+  }
+  write_header(os, r, *probe);
+  write_table3(os, r);
+  write_table4(os, r);
+  write_model_differences(os, probe);
+  write_simulation_differences(os, r, probe);
 }
 
 }  // namespace ctrlbench::report
