@@ -54,6 +54,29 @@ Trace simulate_into(report::Run& run, SampledPlant& plant, Controller& controlle
   return trace;
 }
 
+// The samples a case runs, increasing: a shard's share `c.samples`, or all of the suite's.
+std::vector<std::size_t> sample_indices(const Uncertainty& u, const Case& c) {
+  std::vector<std::size_t> indices = c.samples;
+  if (indices.empty()) {
+    indices.resize(u.samples);
+    std::iota(indices.begin(), indices.end(), std::size_t{0});
+  }
+  return indices;
+}
+
+// One sample's metrics (NaN where it has none) and status into `set` at position `at` of
+// `count`, and its steps and wall time added to the run's.
+void record_sample(report::Run& run, report::SampleSet& set, const report::Run& one, std::size_t at,
+                   std::size_t count) {
+  run.steps += one.steps;
+  run.wall_s += one.wall_s;
+  set.status.push_back(one.status);
+  for (const auto& [name, value] : one.metrics) {
+    set.metrics[name].resize(count, std::numeric_limits<double>::quiet_NaN());
+    set.metrics[name][at] = value;
+  }
+}
+
 // The samples of a Monte Carlo case (all, or a shard's share `c.samples`): sample i's plant
 // drawn for i (the same for every controller), its noise keyed by (i, case seed), the
 // controller built for the nominal plant. Sample 0 gives the run its trace, inputs for timing
@@ -66,11 +89,7 @@ std::optional<Trace> run_samples(report::Run& run, const Suite& s, const Case& c
   const ComponentSpec& ps = s.plants[c.plant];
   const ParamSpecs& specs = reg.plants.get(ps.name).specs;
   const nlohmann::json& nominal = run.params.at("plant");
-  std::vector<std::size_t> indices = c.samples;
-  if (indices.empty()) {
-    indices.resize(u.samples);
-    std::iota(indices.begin(), indices.end(), std::size_t{0});
-  }
+  const std::vector<std::size_t> indices = sample_indices(u, c);
   const std::size_t count = indices.size();
   report::SampleSet set;
   set.seed = u.seed;
@@ -109,13 +128,7 @@ std::optional<Trace> run_samples(report::Run& run, const Suite& s, const Case& c
       one.status = "error";
       if (run.error.empty()) run.error = "sample " + std::to_string(i) + ": " + current_exception_text();
     }
-    run.steps += one.steps;
-    run.wall_s += one.wall_s;
-    set.status.push_back(one.status);
-    for (const auto& [name, value] : one.metrics) {
-      set.metrics[name].resize(count, std::numeric_limits<double>::quiet_NaN());
-      set.metrics[name][at] = value;
-    }
+    record_sample(run, set, one, at, count);
   }
   run.status = report::status_of_samples(set.status);
   run.samples = std::move(set);

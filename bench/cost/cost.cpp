@@ -169,16 +169,11 @@ CallgrindDump parse_callgrind_dump(const std::string& text, const std::string& s
   return d;
 }
 
-report::Report measure_cost(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
-                            long long steps, const std::vector<std::string>& worker) {
-  require_in("cost.steps", static_cast<double>(steps), Range::closed(100, 1e8));
-#if !CTRLBENCH_HAVE_CALLGRIND
-  throw ConfigError("cost: this ctrlbench was built without valgrind/callgrind.h (Debian's valgrind package)");
-#endif
-#if defined(__SANITIZE_ADDRESS__)
-  throw ConfigError("cost: this ctrlbench is built with AddressSanitizer, which valgrind cannot run; use a build "
-                    "without CTRLBENCH_SANITIZE");
-#endif
+namespace {
+
+// Runs the worker under callgrind in a scratch directory of its own and reads every dump of
+// ctrlbench's regions: label → instructions (Ir).
+std::map<std::string, double> counted_regions(const std::vector<std::string>& worker) {
   const std::filesystem::path dir = make_scratch_directory(std::filesystem::temp_directory_path(), "ctrlbench-cost");
   const ScratchPath scratch(dir);
   std::vector<std::string> argv{"valgrind", "--tool=callgrind", "--collect-atstart=no",
@@ -198,37 +193,54 @@ report::Report measure_cost(const Suite& suite, const std::vector<Case>& cases, 
     const CallgrindDump d = parse_callgrind_dump(read_text(entry.path()), name);
     if (d.label.rfind(kLabelPrefix, 0) == 0) ir[d.label] = d.instructions;
   }
+  return ir;
+}
 
+// Case `i`'s run: its params, and the instructions a step of its two regions took, or an error.
+report::Run cost_run(const Suite& suite, const Case& c, std::size_t i, const Registries& registries,
+                     long long steps, const std::map<std::string, double>& ir) {
+  report::Run run = case_run(suite, c);
+  run.steps = 2 * steps;
+  try {
+    run.params = resolved_params(suite, c, registries, case_params(suite, c, false));
+  } catch (...) {
+    run.status = "error";
+    run.error = current_exception_text();
+    return run;
+  }
+  auto per_step = [&](const char* region) {
+    const auto a = ir.find(label(i, region, steps)), b = ir.find(label(i, region, 2 * steps));
+    return a == ir.end() || b == ir.end() ? 0.0 : (b->second - a->second) / static_cast<double>(steps);
+  };
+  report::Timing t;
+  t.instructions_per_step = per_step("step");
+  t.loop_instructions_per_step = per_step("loop");
+  run.status = t.instructions_per_step > 0 && t.loop_instructions_per_step > 0 ? "ok" : "error";
+  if (run.status == "error") run.error = "cost: no counts (the loop diverged or failed within " +
+                                         std::to_string(2 * steps) + " steps)";
+  run.timing = t;
+  return run;
+}
+
+}  // namespace
+
+report::Report measure_cost(const Suite& suite, const std::vector<Case>& cases, const Registries& registries,
+                            long long steps, const std::vector<std::string>& worker) {
+  require_in("cost.steps", static_cast<double>(steps), Range::closed(100, 1e8));
+#if !CTRLBENCH_HAVE_CALLGRIND
+  throw ConfigError("cost: this ctrlbench was built without valgrind/callgrind.h (Debian's valgrind package)");
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+  throw ConfigError("cost: this ctrlbench is built with AddressSanitizer, which valgrind cannot run; use a build "
+                    "without CTRLBENCH_SANITIZE");
+#endif
+  const std::map<std::string, double> ir = counted_regions(worker);
   report::Report r;
   r.context = report::build_context();
   r.context["cost"] = {{"tool", "valgrind --tool=callgrind"}, {"steps", steps},
                        {"method", "(Ir of 2*steps - Ir of steps) / steps, collection on only in the region"}};
   r.suite = suite.as_given;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const Case& c = cases[i];
-    report::Run run = case_run(suite, c);
-    run.steps = 2 * steps;
-    try {
-      run.params = resolved_params(suite, c, registries, case_params(suite, c, false));
-    } catch (...) {
-      run.status = "error";
-      run.error = current_exception_text();
-      r.runs.push_back(run);
-      continue;
-    }
-    auto per_step = [&](const char* region) {
-      const auto a = ir.find(label(i, region, steps)), b = ir.find(label(i, region, 2 * steps));
-      return a == ir.end() || b == ir.end() ? 0.0 : (b->second - a->second) / static_cast<double>(steps);
-    };
-    report::Timing t;
-    t.instructions_per_step = per_step("step");
-    t.loop_instructions_per_step = per_step("loop");
-    run.status = t.instructions_per_step > 0 && t.loop_instructions_per_step > 0 ? "ok" : "error";
-    if (run.status == "error") run.error = "cost: no counts (the loop diverged or failed within " +
-                                           std::to_string(2 * steps) + " steps)";
-    run.timing = t;
-    r.runs.push_back(run);
-  }
+  for (std::size_t i = 0; i < cases.size(); ++i) r.runs.push_back(cost_run(suite, cases[i], i, registries, steps, ir));
   return r;
 }
 
