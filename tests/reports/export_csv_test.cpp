@@ -32,15 +32,21 @@ report::Run run(const std::string& id, bool monte_carlo) {
   return r;
 }
 
-TEST(ExportCsv, ReadsBackOneRowPerRunAndSampleWithTheReportsDoubles) {
-  report::Report rep;
-  rep.runs = {run("a,\"b\"/linear2/step", true), run("nominal/linear2/step", false)};
+// The export of `rep`, read back a line at a time.
+std::vector<std::vector<std::string>> csv_rows(const report::Report& rep) {
   std::ostringstream os;
   report::write_csv(os, rep);
   std::istringstream in(os.str());
   std::string line;
   std::vector<std::vector<std::string>> rows;
   while (std::getline(in, line)) rows.push_back(ctrlbench::testing::csv_fields(line));
+  return rows;
+}
+
+TEST(ExportCsv, ReadsBackOneRowPerRunAndSampleWithTheReportsDoubles) {
+  report::Report rep;
+  rep.runs = {run("a,\"b\"/linear2/step", true), run("nominal/linear2/step", false)};
+  const auto rows = csv_rows(rep);
   ASSERT_EQ(rows.size(), 4u);  // header, two samples, one nominal run
   const std::vector<std::string> header{"id", "controller", "plant", "reference", "seed", "sample", "status",
                                         "drawn.k", "iae", "rmse_m", "settling_time_s"};
@@ -75,13 +81,8 @@ TEST(ExportCsv, TextCellsASpreadsheetWouldEvaluateAreNeutralisedNumbersAreNot) {
   r.metrics = {{"\rrmse_m", -1.5}, {"iae", 2.0}};
   report::Report rep;
   rep.runs = {r};
-  std::ostringstream os;
-  report::write_csv(os, rep);
-  std::istringstream in(os.str());
-  std::string line;
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line)) rows.push_back(ctrlbench::testing::csv_fields(line));
-  ASSERT_EQ(rows.size(), 2u) << os.str();  // a quoted carriage return does not end a line
+  const auto rows = csv_rows(rep);
+  ASSERT_EQ(rows.size(), 2u);  // a quoted carriage return does not end a line
   EXPECT_EQ(rows[1][0], "'=HYPERLINK(\"http://x\")/linear2/step");
   EXPECT_EQ(rows[1][1], "'+cmd");
   EXPECT_EQ(rows[1][2], "'-2+3");
