@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -49,15 +48,24 @@ bool is_source(const fs::path& p) {
   return ext == ".hpp" || ext == ".cpp" || ext == ".h" || ext == ".in";
 }
 
-/// Every `#include "..."` of a file, as written.
+/// Every `#include "..."` of a file, as written. (Parsed by hand: GCC 12's <regex> trips
+/// -Wmaybe-uninitialized under the sanitizers.)
 std::vector<std::string> quoted_includes(const fs::path& p) {
-  static const std::regex include_line(R"re(^\s*#\s*include\s*"([^"]+)")re");
   std::vector<std::string> out;
   std::istringstream in(read_text(p));
   std::string line;
-  std::smatch m;
-  while (std::getline(in, line))
-    if (std::regex_search(line, m, include_line)) out.push_back(m[1]);
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string hash, rest;
+    words >> hash;
+    if (hash == "#") words >> hash, hash = "#" + hash;
+    if (hash != "#include") continue;
+    words >> std::ws;
+    std::getline(words, rest);
+    if (rest.size() < 2 || rest.front() != '"') continue;
+    const auto close = rest.find('"', 1);
+    if (close != std::string::npos) out.push_back(rest.substr(1, close - 1));
+  }
   return out;
 }
 
@@ -70,13 +78,17 @@ std::string first_component(const std::string& include) {
 std::set<std::string> linked_layers(const fs::path& cmake_file, const std::string& folder,
                                     const std::map<std::string, int>& rank) {
   const std::string text = read_text(cmake_file);
-  const std::regex call("target_link_libraries\\(\\s*ctrlbench_" + folder + "\\b([^)]*)\\)");
-  const std::regex name(R"(\bctrlbench_([a-z_]+)\b)");
+  const std::string call = "target_link_libraries(";
   std::set<std::string> out;
-  for (std::sregex_iterator it(text.begin(), text.end(), call), end; it != end; ++it) {
-    const std::string args = (*it)[1];
-    for (std::sregex_iterator n(args.begin(), args.end(), name); n != end; ++n)
-      if (rank.count((*n)[1])) out.insert((*n)[1]);
+  for (auto at = text.find(call); at != std::string::npos; at = text.find(call, at + 1)) {
+    const auto end = text.find(')', at);
+    std::istringstream args(text.substr(at + call.size(), end - at - call.size()));
+    std::string target, word;
+    args >> target;
+    if (target != "ctrlbench_" + folder) continue;
+    while (args >> word) {
+      if (word.rfind("ctrlbench_", 0) == 0 && rank.count(word.substr(10))) out.insert(word.substr(10));
+    }
   }
   return out;
 }
