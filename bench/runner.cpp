@@ -142,7 +142,10 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
   try {
     const CaseParams params = case_params(s, c, opt.full);
     run.params = resolved_params(s, c, reg, params);
-    auto [plant, controller, reference] = build_case(s, c, reg, params);
+    const CaseObjects parts = build_case(s, c, reg, params);
+    const auto& plant = parts.plant;
+    const auto& controller = parts.controller;
+    const auto& reference = parts.reference;
     run.integrator = plant->plant().integrator();
 
     SimConfig sim;

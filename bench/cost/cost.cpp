@@ -63,7 +63,11 @@ void counted(const std::string& name, F&& region) {
 void run_case_regions(const Suite& s, const Case& c, std::size_t index, const Registries& reg, long long steps) {
   // The case's components as the runner makes them (bench/case.hpp), the shortened params.
   const CaseParams p = case_params(s, c, false);
-  auto [plant, controller, reference] = build_case(s, c, reg, p);
+  // Named, not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  const CaseObjects parts = build_case(s, c, reg, p);
+  const auto& plant = parts.plant;
+  const auto& controller = parts.controller;
+  const auto& reference = parts.reference;
   for (const long long n : {steps, 2 * steps}) {
     const SimConfig sim = region_config(s, c, n);
     counted(label(index, "loop", n), [&] { (void)simulate(*plant, *controller, *reference, sim); });
