@@ -162,6 +162,9 @@ TEST(Runner, ATraceSinkIsHandedEachCasesTraceInProcessAndFromAnIsolatedChild) {
   const report::Report r = run_suite(s, reg, opt, quiet);
   opt.traces_dir.clear();
   opt.isolate = true;
+  // One thread: a fork while the other thread copies a trace into the sink (allocating)
+  // deadlocked the child under AddressSanitizer's allocator; this test is about the hand-over.
+  opt.threads = 1;
   opt.trace_sink = &isolated;
   run_suite(s, reg, opt, quiet);
   ASSERT_EQ(in_process.traces.size(), 4u);  // not the throwing controller's two cases
