@@ -18,8 +18,7 @@ targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(suite report policy)
 
 "$root/scripts/setup.sh" --fuzz-tools
-launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+. "$root/scripts/ccache-launcher.sh" "$root"
 cmake -S "$root" -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCTRLBENCH_FUZZ=ON -DCTRLBENCH_WERROR=ON -DCTRLBENCH_BUILD_TESTS=OFF -DCTRLBENCH_BUILD_BENCHMARKS=OFF \
   "${launcher[@]}" >/dev/null

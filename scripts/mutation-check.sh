@@ -83,8 +83,7 @@ fi
   fi
 done
 
-launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+. "$root/scripts/ccache-launcher.sh" "$src"
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCTRLBENCH_WERROR=ON -DCTRLBENCH_BUILD_BENCHMARKS=OFF \
   "${launcher[@]}" >/dev/null
 

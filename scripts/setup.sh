@@ -18,6 +18,7 @@ packages=(
   libcli11-dev libssl-dev libnlopt-cxx-dev
   valgrind
   gnuplot-nox
+  ccache
 )
 if [ "${CTRLBENCH_WITH_TOOLS:-0}" = 1 ]; then
   packages+=(libbenchmark-tools)
