@@ -35,13 +35,33 @@ std::string constraints_text(const tune::ControllerOutcome& o, const tune::Point
   return out;
 }
 
+// What a reader must know before trusting the tuned cost: how far the starts agree, whether
+// the kept run converged, whether a range binds, and whether the budget was spent.
+std::string verdict_flags(const tune::ControllerOutcome& o) {
+  std::string out = o.starts.size() > 1
+                        ? "tuning spread " + (std::isnan(o.spread) ? std::string("n/a (fewer than two feasible starts)")
+                                                                   : number(100 * o.spread) + " %") +
+                              " over " + std::to_string(o.starts.size()) + " starts"
+                        : std::string("one start");
+  out += o.starts[o.kept].converged ? ", converged" : ", NOT CONVERGED (the best cost fell by more than 1 % in the last "
+                                                      "quarter of the budget)";
+  for (const auto& name : o.binding) out += ", the range binds: " + name + " at its edge";
+  if (!o.result.shortfall.empty()) out += ", " + std::to_string(o.result.evaluations) + " evaluations: " + o.result.shortfall;
+  return out;
+}
+
 class TuneProgress final : public tune::TuneObserver {
  public:
   explicit TuneProgress(bool tty) : progress_(std::cerr, tty) { progress_.set_item_lines(false); }
-  void begin(const std::string& label, std::size_t cases, long long budget) override {
+  void begin(const std::string& label, std::size_t cases, long long budget, std::size_t start,
+             std::size_t starts) override {
     label_ = label;
-    progress_.note(label + ": " + std::to_string(cases) + " training cases, budget " + std::to_string(budget));
-    progress_.phase("tuning " + label, static_cast<std::size_t>(budget), "evaluation");
+    const std::string which = starts > 1 ? " start " + std::to_string(start + 1) + " of " + std::to_string(starts) : "";
+    if (start == 0) {
+      progress_.note(label + ": " + std::to_string(cases) + " training cases, budget " + std::to_string(budget) +
+                     (starts > 1 ? " per start, " + std::to_string(starts) + " starts" : ""));
+    }
+    progress_.phase("tuning " + label + which, static_cast<std::size_t>(budget), "evaluation");
   }
   void evaluated(const tune::ControllerOutcome& o, const tune::Point& p, bool improved) override {
     if (improved) {
@@ -54,13 +74,25 @@ class TuneProgress final : public tune::TuneObserver {
   }
   void end(const tune::ControllerOutcome& o) override {
     progress_.finish();
+    for (std::size_t k = 0; k < o.starts.size() && o.starts.size() > 1; ++k) {
+      const tune::StartSummary& st = o.starts[k];
+      progress_.note(o.label + "  start " + std::to_string(k + 1) + " (seed " + std::to_string(st.seed) + "): " +
+                     (st.feasible ? "cost " + number(st.cost) : std::string("nothing feasible")) + ", " +
+                     std::to_string(st.evaluations) + " evaluations" + (st.converged ? "" : ", not converged") +
+                     (k == o.kept ? "  <- kept" : ""));
+    }
     const tune::Point& start = o.result.initial;
-    if (o.feasible()) {
+    if (o.cost_flat) {
+      progress_.note(o.label + ": the cost was " + number(o.result.lowest_cost) + " for every candidate: it cannot " +
+                     "tell them apart (a cost metric that is 0 or unmeasured on every training case?); " +
+                     "its params are not written");
+    } else if (o.feasible()) {
       const tune::Point& b = *o.result.best;
       progress_.note(o.label + ": cost " + number(b.eval.cost) + " at evaluation " + std::to_string(b.evaluation) +
                      " (start " + number(start.eval.cost) + (start.eval.feasible() ? "" : ", infeasible") + "), " +
                      std::to_string(o.result.evaluations) + " evaluations, " + number(o.wall_s) + " s: " +
                      o.params().dump());
+      progress_.note(o.label + ": " + verdict_flags(o));
     } else {
       const tune::Point& l = o.result.least_violating;
       progress_.note(o.label + ": no candidate meets the constraints in " + std::to_string(o.result.evaluations) +
@@ -96,10 +128,12 @@ int tune_command(const Registries& reg, TuneArgs args) {
   parse_suite(out, args.out, reg);  // what is written runs
   write_file_atomically(args.out, out.dump(2) + "\n");
   std::cout << "tuned suite: " << args.out << " (`ctrlbench run " << args.out << "` evaluates on the held-out seeds)\n";
-  int status = 0;  // 1: a tuning found nothing feasible (its entry keeps its params)
+  int status = 0;  // 1: a tuning found nothing feasible, or a cost that ranks nothing (its entry keeps its params)
   for (const auto& o : r.controllers) {
-    if (o.feasible()) continue;
-    std::cerr << "ctrlbench: " << o.label << ": infeasible, no candidate met the constraints; kept its params\n";
+    if (o.tuned()) continue;
+    std::cerr << "ctrlbench: " << o.label << ": "
+              << (o.feasible() ? "the cost was the same for every candidate" : "infeasible, no candidate met the constraints")
+              << "; kept its params\n";
     status = 1;
   }
   return status;

@@ -18,6 +18,8 @@ constexpr double kGlobalShare = 0.75;
 constexpr unsigned kPopulationPerDimension = 6;
 // COBYLA's first trust radius, a tenth of every coordinate's range (the unit interval).
 constexpr double kLocalInitialStep = 0.1;
+// The smallest first step of a restart: a millionth of a coordinate's range.
+constexpr double kMinLocalStep = 1e-6;
 // Restarts that add no evaluation before the run gives up on filling the budget (NLopt
 // asking only for points it has had): a guard against a loop, not an expected path.
 constexpr int kMaxIdleRestarts = 3;
@@ -33,8 +35,8 @@ bool better(const Evaluation& a, const Evaluation& b) { return a.cost < b.cost; 
 
 class Run {
  public:
-  Run(const TuningBlock& block, const Objective& objective, const OnEvaluation& on)
-      : block_(block), objective_(objective), on_(on) {}
+  Run(const TuningBlock& block, std::uint64_t seed, const Objective& objective, const OnEvaluation& on)
+      : block_(block), seed_(seed), objective_(objective), on_(on) {}
 
   OptimizerResult go(const std::vector<double>& start) {
     limit_ = 1;
@@ -44,15 +46,23 @@ class Run {
         block_.stages.size() > 1 ? std::max(1LL, std::llround(kGlobalShare * static_cast<double>(block_.budget)))
                                  : block_.budget;
     for (std::size_t i = 0; i < block_.stages.size(); ++i) {
-      stage(block_.stages[i], i + 1 < block_.stages.size() ? global_end : block_.budget, n, block_.seed);
+      stage(block_.stages[i], i + 1 < block_.stages.size() ? global_end : block_.budget, n, seed_, kLocalInitialStep);
     }
     // A stage that stopped early (COBYLA converged, DIRECT finished its division) leaves
-    // evaluations: the last stage again, from the best point, with a new seed each time.
+    // evaluations: the last stage again, from the best point, with a new seed and, for a
+    // local stage, half the first step: COBYLA from an unchanged point with an unchanged step
+    // would ask only for points it has had.
     int idle = 0;
+    double step = kLocalInitialStep;
     for (unsigned restart = 1; r_.evaluations < block_.budget && idle < kMaxIdleRestarts; ++restart) {
       const long long before = r_.evaluations;
-      stage(block_.stages.back(), block_.budget, n, block_.seed + restart);
+      step = std::max(step / 2, kMinLocalStep);
+      stage(block_.stages.back(), block_.budget, n, seed_ + restart, step);
       idle = r_.evaluations == before ? idle + 1 : 0;
+    }
+    if (r_.evaluations < block_.budget) {
+      r_.shortfall = std::to_string(kMaxIdleRestarts) + " restarts of " + block_.stages.back().name +
+                     " in a row asked only for points already evaluated";
     }
     return std::move(r_);
   }
@@ -65,7 +75,7 @@ class Run {
 
   const Point& best_start() const { return r_.best ? *r_.best : r_.least_violating; }
 
-  void stage(const Stage& s, long long end, std::size_t n, std::uint64_t seed) {
+  void stage(const Stage& s, long long end, std::size_t n, std::uint64_t seed, double local_step) {
     if (r_.evaluations >= end) return;
     limit_ = end;
     nlopt::opt opt(algorithm_of(s.name), static_cast<unsigned>(n));
@@ -80,7 +90,7 @@ class Run {
       nlopt_srand(static_cast<unsigned long>(seed));
       opt.set_population(static_cast<unsigned>(kPopulationPerDimension * (n + 1)));
     }
-    if (!s.global) opt.set_initial_step(kLocalInitialStep);
+    if (!s.global) opt.set_initial_step(local_step);
     std::vector<double> x = best_start().z;
     double f = 0;
     const long long before = r_.evaluations;
@@ -113,6 +123,8 @@ class Run {
     if (r_.evaluations >= limit_) return nullptr;
     Point p{z, objective_(z), ++r_.evaluations};
     constraints_ = p.eval.g.size();
+    r_.lowest_cost = p.evaluation == 1 ? p.eval.cost : std::min(r_.lowest_cost, p.eval.cost);
+    r_.highest_cost = p.evaluation == 1 ? p.eval.cost : std::max(r_.highest_cost, p.eval.cost);
     bool improved = false;
     if (p.eval.feasible() && (!r_.best || better(p.eval, r_.best->eval))) {
       r_.best = p;
@@ -151,6 +163,7 @@ class Run {
   }
 
   const TuningBlock& block_;
+  std::uint64_t seed_;
   const Objective& objective_;
   const OnEvaluation& on_;
   OptimizerResult r_;
@@ -162,9 +175,9 @@ class Run {
 
 }  // namespace
 
-OptimizerResult optimize(const std::vector<double>& start, const TuningBlock& block, const Objective& objective,
-                         const OnEvaluation& on_evaluation) {
-  return Run(block, objective, on_evaluation).go(start);
+OptimizerResult optimize(const std::vector<double>& start, const TuningBlock& block, std::uint64_t seed,
+                         const Objective& objective, const OnEvaluation& on_evaluation) {
+  return Run(block, seed, objective, on_evaluation).go(start);
 }
 
 }  // namespace ctrlbench::tune

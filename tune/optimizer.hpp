@@ -5,9 +5,12 @@
 /// inequality constraints (g ≤ 0), never folded into the cost. The run makes exactly
 /// `budget` evaluations of the objective: points NLopt asks for twice are answered from
 /// memory and not counted, a stage that stops early hands its remaining evaluations to a
-/// restart of the last stage from the best point, and the budget's last evaluation ends the
-/// run. NLopt's random numbers are seeded from the block's seed before every stochastic stage.
+/// restart of the last stage from the best point (a local stage with half the previous first
+/// step, so that it asks for new points), and the budget's last evaluation ends the run; a run
+/// that still falls short says why in OptimizerResult::shortfall. NLopt's random numbers are
+/// seeded from the run's seed before every stochastic stage.
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,6 +41,11 @@ struct OptimizerResult {
   /// (evaluation, best feasible cost) each time the best feasible cost fell.
   std::vector<std::pair<long long, double>> curve;
   std::vector<StageRecord> stages;
+  /// Empty when `evaluations` is the budget; else why the run made fewer.
+  std::string shortfall;
+  /// The least and the greatest cost of all evaluations, feasible or not: equal when the cost
+  /// cannot tell candidates apart.
+  double lowest_cost = 0.0, highest_cost = 0.0;
 };
 
 using Objective = std::function<Evaluation(const std::vector<double>& z)>;
@@ -45,9 +53,10 @@ using Objective = std::function<Evaluation(const std::vector<double>& z)>;
 /// feasible, the new least violating).
 using OnEvaluation = std::function<void(const Point& point, bool improved, const OptimizerResult& so_far)>;
 
-/// Minimises `objective` over [0, 1]^dimension from `start`. Exceptions the objective throws
-/// end the run and propagate.
-OptimizerResult optimize(const std::vector<double>& start, const TuningBlock& block, const Objective& objective,
-                         const OnEvaluation& on_evaluation = {});
+/// Minimises `objective` over [0, 1]^dimension from `start` with the block's algorithm and
+/// budget; `seed` seeds the stochastic stages (the block's seed, or a start's: multi_start.hpp).
+/// Exceptions the objective throws end the run and propagate.
+OptimizerResult optimize(const std::vector<double>& start, const TuningBlock& block, std::uint64_t seed,
+                         const Objective& objective, const OnEvaluation& on_evaluation = {});
 
 }  // namespace ctrlbench::tune

@@ -24,6 +24,32 @@ nlohmann::json point_json(const ControllerOutcome& o, const Point& p) {
   return j;
 }
 
+long long total_evaluations(const ControllerOutcome& o) {
+  long long n = 0;
+  for (const auto& st : o.starts) n += st.evaluations;
+  return n;
+}
+
+// Each start's seed and outcome, and what they say together.
+void add_starts(const ControllerOutcome& o, nlohmann::json& r) {
+  nlohmann::json starts = nlohmann::json::array();
+  for (const auto& st : o.starts) {
+    starts.push_back({{"seed", st.seed},
+                      {"feasible", st.feasible},
+                      {"cost", number_or_null(st.cost)},
+                      {"evaluations", st.evaluations},
+                      {"converged", st.converged},
+                      {"wall_s", st.wall_s}});
+  }
+  r["starts"] = std::move(starts);
+  r["kept_start"] = o.kept;
+  r["spread"] = number_or_null(o.spread);
+  r["converged"] = o.kept < o.starts.size() && o.starts[o.kept].converged;
+  r["range_binds"] = o.binding;
+  if (o.cost_flat) r["cost_flat"] = true;
+  if (!o.result.shortfall.empty()) r["shortfall"] = o.result.shortfall;
+}
+
 }  // namespace
 
 nlohmann::json tuning_record(const TuningBlock& b, const ControllerOutcome& o, unsigned threads) {
@@ -41,6 +67,7 @@ nlohmann::json tuning_record(const TuningBlock& b, const ControllerOutcome& o, u
                       {"stages", std::move(stages)},
                       {"seed", b.seed},
                       {"budget", b.budget},
+                      {"evaluations_total", total_evaluations(o)},
                       {"evaluations", o.result.evaluations},
                       {"training_cases", o.training_cases},
                       {"threads", threads},
@@ -49,6 +76,7 @@ nlohmann::json tuning_record(const TuningBlock& b, const ControllerOutcome& o, u
                       {"feasible", o.feasible()},
                       {"initial", point_json(o, o.result.initial)},
                       {"best_so_far", std::move(curve)}};
+  add_starts(o, r);
   if (o.result.best) {
     r["best"] = point_json(o, *o.result.best);
   } else {
@@ -63,7 +91,7 @@ nlohmann::json tuned_suite_json(const Suite& s, const TuningBlock& b, const std:
   for (const auto& o : outcomes) {
     nlohmann::json& entry = out["controllers"][o.index];
     if (entry.is_string()) entry = {{"name", entry.get<std::string>()}};
-    if (o.feasible()) {
+    if (o.tuned()) {
       nlohmann::json params = entry.value("params", nlohmann::json::object());
       const nlohmann::json tuned = o.params();
       for (const auto& [k, v] : tuned.items()) params[k] = v;

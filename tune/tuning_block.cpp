@@ -102,6 +102,27 @@ std::vector<Stage> parse_algorithm(const std::string& text, const Reader& in) {
   return out;
 }
 
+// The budget (per start) and the number of starts.
+void parse_counts(const nlohmann::json& j, TuningBlock& b, const Reader& in) {
+  if (j.contains("budget")) {
+    const auto& v = j.at("budget");
+    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 1000000) {
+      in.fail("tuning.budget", "expected an integer in [1, 1000000] (training-set evaluations per start), got " +
+                                   Reader::kind(v));
+    }
+    b.budget = v.get<long long>();
+  }
+  if (j.contains("starts")) {
+    const auto& v = j.at("starts");
+    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 64) {
+      in.fail("tuning.starts", "expected an integer in [1, 64] (independent optimizer runs per controller), got " +
+                                   Reader::kind(v));
+    }
+    b.starts = v.get<std::size_t>();
+  }
+  if (b.budget == 1) b.starts = 1;  // every start would evaluate the same single candidate
+}
+
 void parse_cost(const nlohmann::json& j, TuningBlock& b, const Reader& in) {
   if (!j.is_object() || j.empty()) in.fail("tuning.cost", "expected an object of metric: {\"weight\": w, \"scale\": ...}");
   for (const auto& [metric, term_json] : j.items()) {
@@ -233,19 +254,13 @@ TuningBlock parse_tuning(const Suite& suite, const Registries& reg, const nlohma
                            : suite.as_given.contains("tuning") ? suite.as_given.at("tuning")
                                                                : nlohmann::json();
   if (j.is_null()) in.fail("tuning", "missing; the suite has no tuning block (or give one with --tuning FILE)");
-  in.only(j, {"cost", "constraints", "budget", "algorithm", "seed", "train", "holdout"}, "tuning");
+  in.only(j, {"cost", "constraints", "budget", "starts", "algorithm", "seed", "train", "holdout"}, "tuning");
   TuningBlock b;
   b.as_given = j;
   if (!j.contains("cost")) in.fail("tuning.cost", "missing; expected an object of metric: {\"weight\": w}");
   parse_cost(j.at("cost"), b, in);
   if (j.contains("constraints")) parse_constraints(j.at("constraints"), b, in);
-  if (j.contains("budget")) {
-    const auto& v = j.at("budget");
-    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 1000000) {
-      in.fail("tuning.budget", "expected an integer in [1, 1000000] (training-set evaluations), got " + Reader::kind(v));
-    }
-    b.budget = v.get<long long>();
-  }
+  parse_counts(j, b, in);
   if (j.contains("algorithm")) {
     if (!j.at("algorithm").is_string()) in.fail("tuning.algorithm", "expected a string, got " + Reader::kind(j.at("algorithm")));
     b.algorithm = j.at("algorithm").get<std::string>();

@@ -1,17 +1,33 @@
 #include "reports/page/tuning_figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace ctrlbench::report {
 namespace {
 
-std::string label_of(const nlohmann::json& entry) {
-  return entry.value("label", std::string()).empty() ? entry.value("name", std::string()) : entry.at("label").get<std::string>();
+// A field of the type asked for, else the fallback: records are read, never trusted.
+std::string text_at(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j.at(key).is_string() ? j.at(key).get<std::string>() : std::string();
+}
+bool flag_at(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j.at(key).is_boolean() && j.at(key).get<bool>();
+}
+double number_at(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : NAN;
+}
+long long count_at(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j.at(key).is_number_integer() ? j.at(key).get<long long>() : 0;
+}
+const nlohmann::json& object_at(const nlohmann::json& j, const char* key) {
+  static const nlohmann::json empty = nlohmann::json::object();
+  return j.is_object() && j.contains(key) && j.at(key).is_object() ? j.at(key) : empty;
 }
 
-double number_at(const nlohmann::json& j, const char* key) {
-  return j.contains(key) && j.at(key).is_number() ? j.at(key).get<double>() : NAN;
+std::string label_of(const nlohmann::json& entry) {
+  const std::string label = text_at(entry, "label");
+  return label.empty() ? text_at(entry, "name") : label;
 }
 
 std::string params_text(const nlohmann::json& params) {
@@ -29,7 +45,9 @@ template <class F>
 void each_record(const nlohmann::json& suite, F f) {
   if (!suite.contains("controllers") || !suite.at("controllers").is_array()) return;
   for (const auto& entry : suite.at("controllers")) {
-    if (entry.is_object() && entry.contains("tuning") && entry.at("tuning").is_object()) f(label_of(entry), entry.at("tuning"));
+    if (entry.is_object() && entry.contains("tuning") && entry.at("tuning").is_object()) {
+      f(label_of(entry), entry.at("tuning"));
+    }
   }
 }
 
@@ -40,17 +58,27 @@ std::vector<TunedRow> tuned_rows(const nlohmann::json& suite) {
   each_record(suite, [&](const std::string& label, const nlohmann::json& rec) {
     TunedRow row;
     row.controller = label;
-    const nlohmann::json& result = rec.contains("best") ? rec.at("best") : rec.value("least_violating", nlohmann::json::object());
-    const nlohmann::json& start = rec.value("initial", nlohmann::json::object());
-    row.params = params_text(result.value("params", nlohmann::json::object()));
-    row.start_params = params_text(start.value("params", nlohmann::json::object()));
-    row.feasible = rec.value("feasible", false);
+    const nlohmann::json& result = rec.contains("best") ? object_at(rec, "best") : object_at(rec, "least_violating");
+    const nlohmann::json& start = object_at(rec, "initial");
+    row.params = params_text(object_at(result, "params"));
+    row.start_params = params_text(object_at(start, "params"));
+    row.feasible = flag_at(rec, "feasible");
     row.cost = row.feasible ? number_at(result, "cost") : NAN;
-    row.start_feasible = start.value("feasible", false);
+    row.start_feasible = flag_at(start, "feasible");
     row.start_cost = number_at(start, "cost");
-    row.evaluations = rec.value("evaluations", 0LL);
-    row.budget = rec.value("budget", 0LL);
+    row.evaluations = count_at(rec, "evaluations");
+    row.budget = count_at(rec, "budget");
     row.wall_s = number_at(rec, "wall_s");
+    const auto& starts = rec.contains("starts") && rec.at("starts").is_array() ? rec.at("starts") : nlohmann::json();
+    row.starts = std::max<std::size_t>(1, starts.size());
+    row.spread = number_at(rec, "spread");
+    row.converged = flag_at(rec, "converged");
+    row.cost_flat = flag_at(rec, "cost_flat");
+    if (rec.contains("range_binds") && rec.at("range_binds").is_array()) {
+      for (const auto& name : rec.at("range_binds")) {
+        if (name.is_string()) row.range_binds += (row.range_binds.empty() ? "" : ", ") + name.get<std::string>();
+      }
+    }
     rows.push_back(std::move(row));
   });
   return rows;
@@ -61,25 +89,31 @@ Figure convergence_figure(const nlohmann::json& suite, const std::function<std::
   f.title = "tuning: best feasible training cost against evaluations";
   f.xlabel = "evaluations of the training set";
   f.ylabel = "best feasible training cost";
-  f.log_y = true;
+  bool all_positive = true;
   each_record(suite, [&](const std::string& label, const nlohmann::json& rec) {
     Series s{label, colour_of(label), Series::Style::line, 1.5, {}, {}};
-    const auto& curve = rec.value("best_so_far", nlohmann::json::array());
-    // A step at each improvement, held to the last evaluation.
-    for (const auto& point : curve) {
-      const double e = point.at(0).get<double>(), cost = point.at(1).get<double>();
+    const nlohmann::json curve = rec.contains("best_so_far") ? rec.at("best_so_far") : nlohmann::json::array();
+    // A step at each improvement, held to the last evaluation; a pair that is not two finite
+    // numbers (a hand-edited record) is left out rather than failing the page.
+    for (const auto& point : curve.is_array() ? curve : nlohmann::json::array()) {
+      const bool pair = point.is_array() && point.size() == 2 && point[0].is_number() && point[1].is_number();
+      const double e = pair ? point[0].get<double>() : NAN, cost = pair ? point[1].get<double>() : NAN;
+      if (!std::isfinite(e) || !std::isfinite(cost)) continue;
       if (!s.y.empty()) {
         s.x.push_back(e);
         s.y.push_back(s.y.back());
       }
       s.x.push_back(e);
       s.y.push_back(cost);
+      all_positive = all_positive && cost > 0;
     }
     if (s.y.empty()) return;  // nothing feasible: no curve
-    s.x.push_back(static_cast<double>(rec.value("evaluations", 0LL)));
+    s.x.push_back(std::max(s.x.back(), number_at(rec, "evaluations")));
     s.y.push_back(s.y.back());
     f.series.push_back(std::move(s));
   });
+  // Costs span decades while a tuning improves; a cost of 0 (one that ranks nothing) has no log.
+  f.log_y = all_positive;
   return f;
 }
 

@@ -14,6 +14,23 @@ std::string cost_text(double cost, bool feasible) {
   return std::isnan(cost) ? std::string("none feasible") : std::string(buf) + (feasible ? "" : " (infeasible)");
 }
 
+// "2.1 % over 3 starts": how far independent starts agree on the tuned cost.
+std::string spread_text(const TunedRow& t) {
+  if (t.starts < 2) return "one start";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g %% over %zu starts", 100 * t.spread, t.starts);
+  return std::isnan(t.spread) ? "n/a: fewer than two feasible of " + std::to_string(t.starts) + " starts" : buf;
+}
+
+// What a reader must know before trusting the tuned cost: flagged, not hidden in the record.
+std::string warnings_text(const TunedRow& t) {
+  std::string out;
+  if (t.cost_flat) out += "the cost was the same for every candidate: nothing was tuned. ";
+  if (!t.converged) out += "not converged (the best cost fell more than 1 % in the last quarter of the budget). ";
+  if (!t.range_binds.empty()) out += "the range binds: " + t.range_binds + ". ";
+  return out.empty() ? "none" : out;
+}
+
 // A controller's tuned gains and cost beside those it started from, and what it took.
 void write_tuned_row(const TunedRow& t, std::ostream& body) {
   char wall[32];
@@ -21,7 +38,8 @@ void write_tuned_row(const TunedRow& t, std::ostream& body) {
   body << "<tr><td>" << html_escape(t.controller) << "</td><td style=\"text-align:left\">" << html_escape(t.params)
        << "</td><td>" << cost_text(t.cost, t.feasible) << "</td><td style=\"text-align:left\">"
        << html_escape(t.start_params) << "</td><td>" << cost_text(t.start_cost, t.start_feasible) << "</td><td>"
-       << t.evaluations << " of " << t.budget << "</td><td>" << wall << "</td></tr>\n";
+       << t.evaluations << " of " << t.budget << "</td><td>" << html_escape(spread_text(t)) << "</td><td>"
+       << html_escape(warnings_text(t)) << "</td><td>" << wall << "</td></tr>\n";
 }
 
 }  // namespace
@@ -36,7 +54,8 @@ void write_tuning_section(const Report& r, const Page& page) {
     page.body << figure_tag("tuning_convergence.svg", "tuning convergence") << "\n";
   }
   page.body << "<table><tr><th>controller</th><th>tuned</th><th>training cost</th><th>start</th>"
-            << "<th>training cost</th><th>evaluations</th><th>wall time</th></tr>\n";
+            << "<th>training cost</th><th>evaluations (kept start)</th><th>tuning spread</th><th>warnings</th>"
+            << "<th>wall time</th></tr>\n";
   for (const TunedRow& t : tuned) write_tuned_row(t, page.body);
   page.body << "</table></section>\n";
 }

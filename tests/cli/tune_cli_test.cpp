@@ -2,8 +2,11 @@
 // the held-out seeds and a tuning record; exit 2 naming the field for a bad tuning block;
 // exit 1, the entry's params kept, when nothing is feasible.
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -73,6 +76,64 @@ TEST_F(TuneCli, AnInfeasibleTuningExitsWith1AndKeepsTheEntrysParams) {
   std::ifstream(out) >> tuned;
   EXPECT_EQ(tuned["controllers"][0]["params"]["kd"], 0.01);
   EXPECT_FALSE(tuned["controllers"][0]["tuning"]["feasible"].get<bool>());
+}
+
+TEST_F(TuneCli, AStartValueOutsideItsRangeIsRefusedNamingTheField) {
+  // The entry's kd = 0.01: a tuning from the clamped 1e-3 would tune, and a budget-1 tuning
+  // would judge, gains the entry does not have.
+  const auto r = run_ctrlbench("tune " + suite(R"({"min": 1e-4, "max": 1e-3, "scale": "log"})") + " -o " + path("t.json"));
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("controllers[0].tune.kd: pd's own kd = 0.01 lies outside the range [0.0001, 0.001]"));
+  EXPECT_FALSE(fs::exists(path("t.json")));
+}
+
+TEST_F(TuneCli, ACostThatRanksNothingExitsWith1KeepsTheParamsAndItsPageDraws) {
+  // linear2 has no voltage limit: saturation_fraction is 0 for every candidate.
+  std::string text;
+  {
+    std::ifstream in(suite(R"({"min": 1e-4, "max": 1, "scale": "log"})"));
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  nlohmann::json s = nlohmann::json::parse(text);
+  s["tuning"]["cost"] = {{"saturation_fraction", {{"weight", 1}}}};
+  const std::string in = path("flat.json");
+  std::ofstream(in) << s.dump();
+  const std::string out = path("tuned.json");
+  const auto r = run_ctrlbench("tune " + in + " -o " + out);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("pd: the cost was 0 for every candidate: it cannot tell them apart"));
+  nlohmann::json tuned;
+  std::ifstream(out) >> tuned;
+  EXPECT_EQ(tuned["controllers"][0]["params"], s["controllers"][0]["params"]);
+  EXPECT_TRUE(tuned["controllers"][0]["tuning"]["cost_flat"].get<bool>());
+  const auto page = run_ctrlbench("run " + out + " --no-timing -o " + path("r.json") + " --html " + path("page"));
+  EXPECT_EQ(page.code, 0) << page.output;
+  std::ifstream html(path("page") + "/index.html");
+  const std::string body((std::istreambuf_iterator<char>(html)), {});
+  EXPECT_THAT(body, HasSubstr("the cost was the same for every candidate: nothing was tuned"));
+}
+
+TEST_F(TuneCli, EachStartIsReportedAndTheKeptOneFlaggedWithTheSpread) {
+  const std::string out = path("tuned.json");
+  const auto r = run_ctrlbench("tune " + suite(R"({"min": 1e-4, "max": 1, "scale": "log"})") + " -o " + out);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("budget 20 per start, 3 starts"));
+  EXPECT_THAT(r.output, HasSubstr("pd  start 1 (seed 1): cost "));
+  EXPECT_THAT(r.output, HasSubstr("<- kept"));
+  EXPECT_THAT(r.output, HasSubstr("tuning spread "));
+  nlohmann::json tuned;
+  std::ifstream(out) >> tuned;
+  const auto& rec = tuned["controllers"][0]["tuning"];
+  ASSERT_EQ(rec["starts"].size(), 3u);
+  EXPECT_EQ(rec["evaluations_total"], 60);
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& st : rec["starts"]) {
+    lo = std::min(lo, st["cost"].get<double>());
+    hi = std::max(hi, st["cost"].get<double>());
+  }
+  EXPECT_EQ(rec["best"]["cost"].get<double>(), lo);  // the kept start is the cheapest
+  EXPECT_EQ(rec["starts"][rec["kept_start"].get<std::size_t>()]["cost"].get<double>(), lo);
+  EXPECT_DOUBLE_EQ(rec["spread"].get<double>(), (hi - lo) / lo);
 }
 
 }  // namespace

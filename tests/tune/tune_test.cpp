@@ -3,6 +3,7 @@
 // the budget spent exactly, the result independent of the thread count, a constraint that
 // excludes the unconstrained optimum held, held-out cases never run, and an infeasible
 // problem ending with its least-violating candidate.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -39,7 +40,7 @@ nlohmann::json pd_suite(long long budget, const nlohmann::json& constraints = nl
 
 class Counter final : public TuneObserver {
  public:
-  void begin(const std::string&, std::size_t, long long) override {}
+  void begin(const std::string&, std::size_t, long long, std::size_t, std::size_t) override {}
   void evaluated(const ControllerOutcome&, const Point& p, bool) override {
     ++evaluations;
     failed_candidates += p.eval.failed > 0;
@@ -124,14 +125,43 @@ TEST(Tune, SpendsExactlyItsBudgetWhateverTheAlgorithm) {
       Counter counter;
       const TuneResult r = tune(s, reg, 1, counter);
       const ControllerOutcome& o = r.controllers.at(0);
-      EXPECT_EQ(counter.evaluations, budget) << algorithm;
+      const long long starts = budget == 1 ? 1 : 3;  // the default; one start of a single candidate
+      ASSERT_EQ(o.starts.size(), static_cast<std::size_t>(starts)) << algorithm;
+      EXPECT_EQ(counter.evaluations, starts * budget) << algorithm;
+      for (const auto& st : o.starts) EXPECT_EQ(st.evaluations, budget) << algorithm;
       EXPECT_EQ(o.result.evaluations, budget) << algorithm;
+      EXPECT_EQ(o.result.shortfall, "") << algorithm;
       long long in_stages = 1;  // the start
       for (const auto& st : o.result.stages) in_stages += st.evaluations;
       EXPECT_EQ(in_stages, budget) << algorithm;
       EXPECT_EQ(r.suite["controllers"][0]["tuning"]["evaluations"], budget) << algorithm;
+      EXPECT_EQ(r.suite["controllers"][0]["tuning"]["evaluations_total"], starts * budget) << algorithm;
+      EXPECT_FALSE(r.suite["controllers"][0]["tuning"].contains("shortfall")) << algorithm;
     }
   }
+}
+
+TEST(Tune, StartZeroIsTheOneStartRunAndTheOtherStartsAreIndependentRuns) {
+  const Registries reg = builtin_registries();
+  nlohmann::json one = pd_suite(40);
+  one["tuning"]["starts"] = 1;
+  nlohmann::json three = pd_suite(40);
+  three["tuning"]["starts"] = 3;
+  Counter c1, c3;
+  const ControllerOutcome a = tune(one, reg, 2, c1).controllers.at(0);
+  const ControllerOutcome b = tune(three, reg, 2, c3).controllers.at(0);
+  ASSERT_EQ(a.starts.size(), 1u);
+  ASSERT_EQ(b.starts.size(), 3u);
+  // Start 0 of three is the single run: nothing of the later starts leaks into it.
+  EXPECT_EQ(b.starts[0].seed, a.starts[0].seed);
+  EXPECT_EQ(b.starts[0].cost, a.starts[0].cost);
+  EXPECT_NE(b.starts[1].seed, b.starts[2].seed);
+  double least = INFINITY;
+  for (const auto& st : b.starts) least = std::min(least, st.cost);
+  EXPECT_EQ(b.result.best->eval.cost, least);
+  EXPECT_EQ(b.starts[b.kept].cost, least);
+  EXPECT_LE(b.result.best->eval.cost, a.result.best->eval.cost);
+  EXPECT_EQ(b.spread, cost_spread(b.starts));
 }
 
 TEST(Tune, DivergingCandidatesAreInfeasibleNotFatal) {
@@ -183,7 +213,7 @@ TEST(Tune, AnInfeasibleProblemEndsWithItsLeastViolatingCandidateAndKeepsTheEntry
   const TuneResult r = tune(s, reg, 2, counter);
   const ControllerOutcome& o = r.controllers.at(0);
   EXPECT_FALSE(o.feasible());
-  EXPECT_EQ(counter.evaluations, 30);
+  EXPECT_EQ(counter.evaluations, 3 * 30);
   const auto& record = r.suite["controllers"][0]["tuning"];
   EXPECT_FALSE(record["feasible"].get<bool>());
   ASSERT_TRUE(record.contains("least_violating"));
