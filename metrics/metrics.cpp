@@ -13,6 +13,14 @@
 namespace ctrlbench {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The RMS about the mean of n values from the sums of their deviations from a shift (and of
+// their squares): the shift keeps the subtraction from cancelling the digits a deviation of
+// millivolts about 49 V has.
+double rms_about_mean(double sum, double sum2, double n) {
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
 }
 
 MetricsConfig metrics_config(const Reference& reference, double dt_s, long long rows) {
@@ -44,6 +52,10 @@ MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : c_(config)
   tail_from_ = in_window - std::max<long long>(1, in_window / 10);
   next_stair_at_ = -std::numeric_limits<double>::infinity();
   if (c_.frf) frf_.assign(c_.frf->segments.size(), FrfSums{});
+  if (c_.hold) {
+    const double end = static_cast<double>(c_.rows) * c_.dt_s;
+    hold_from_ = c_.hold->t_start + 0.5 * std::max(0.0, end - c_.hold->t_start);
+  }
   if (c_.scan && c_.scan->half_period > 0) {
     inv_half_ = 1.0 / c_.scan->half_period;
     scan_end_ = static_cast<double>(c_.rows) * c_.dt_s;  // a ramp counts when it ends inside the run
@@ -133,6 +145,7 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
   if (n_ == 0) {
     t_first_ = t;
     u_prev_ = u;
+    u0_ = u;
   }
   sum_e2_ += e * e;
   sum_abs_ += a;
@@ -148,6 +161,9 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
   }
   u_max_ = std::max(u_max_, std::abs(u));
   sum_u2_ += u * u;
+  const double du = u - u0_;
+  sum_du_ += du;
+  sum_du2_ += du * du;
   tv_ += std::abs(u - u_prev_);
   u_prev_ = u;
   saturated_ += saturated;
@@ -160,10 +176,13 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
   }
   if (c_.scan) add_scan(t, e);
   if (c_.frf) add_frf(t, r, y);
-  if (c_.hold && t >= c_.hold->t_start) {
+  if (c_.hold && t >= hold_from_) {
+    if (hold_n_ == 0) hold_e0_ = e;
     hold_min_ = hold_n_ ? std::min(hold_min_, e) : e;
     hold_max_ = hold_n_ ? std::max(hold_max_, e) : e;
-    hold_e2_ += e * e;
+    const double de = e - hold_e0_;
+    hold_de_ += de;
+    hold_de2_ += de * de;
     ++hold_n_;
   }
   if (c_.staircase) {
@@ -205,6 +224,7 @@ Metrics MetricsAccumulator::finish() const {
   m["itae"] = sum_t_abs_ * dt;
   m["u_max_abs_v"] = u_max_;
   m["u_rms_v"] = std::sqrt(sum_u2_ / n);
+  m["u_dev_rms_v"] = rms_about_mean(sum_du_, sum_du2_, n);
   const double span = t_last_ - t_first_ + dt;
   m["u_total_variation_v_per_s"] = span > 0 ? tv_ / span : 0.0;
   m["saturation_fraction"] = static_cast<double>(saturated_) / n;
@@ -239,7 +259,7 @@ Metrics MetricsAccumulator::finish() const {
     m["scan_max_abs_error_m"] = scan_n_ ? scan_max_ : kNaN;
   }
   if (c_.hold) {
-    m["hold_noise_rms_m"] = hold_n_ ? std::sqrt(hold_e2_ / static_cast<double>(hold_n_)) : kNaN;
+    m["hold_noise_rms_m"] = hold_n_ ? rms_about_mean(hold_de_, hold_de2_, static_cast<double>(hold_n_)) : kNaN;
     m["hold_noise_pp_m"] = hold_n_ ? hold_max_ - hold_min_ : kNaN;
   }
   if (c_.frf) {

@@ -74,9 +74,14 @@ class MetricsAccumulator {
   double scan_end_ = 0, inv_half_ = 0;
   long long scan_n_ = 0;
   double scan_e2_ = 0, scan_max_ = 0;
-  // Hold: e from t_start on.
+  // Hold: e over its settled window, the second half of the hold (the first half may still
+  // carry a slow approach's tail, which is not noise), summed shifted by the window's first e
+  // so that the mean's removal does not cancel digits.
+  double hold_from_ = 0;  // s
   long long hold_n_ = 0;
-  double hold_e2_ = 0, hold_min_ = 0, hold_max_ = 0;
+  double hold_e0_ = 0, hold_de_ = 0, hold_de2_ = 0, hold_min_ = 0, hold_max_ = 0;
+  // Control effort about the operating point: u shifted by the window's first u.
+  double u0_ = 0, sum_du_ = 0, sum_du2_ = 0;
   // Frequency response: the normal equations' sums of the sine fit per segment, sized at
   // construction.
   struct FrfSums {

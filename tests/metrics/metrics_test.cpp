@@ -177,17 +177,35 @@ TEST(Metrics, TheTriangleDeclaresItsTurnarounds) {
   }
 }
 
-TEST(Metrics, HoldNoiseIsRmsAndPeakToPeakAfterTheSettle) {
-  // e = m + a·sin(2πft) after t_start (100 whole periods): RMS √(m² + a²/2), peak-to-peak 2a;
-  // before t_start, e = 1 (the settle) counts for neither.
-  const double mean = 0.3e-9, a = 2e-9, f = 1e3, t_start = 0.01, dt = 1e-7;
+TEST(Metrics, HoldNoiseIsTheRmsAboutTheMeanAndThePeakToPeakOfTheHoldsSecondHalf) {
+  // e = m + A·exp(−(t − t_start)/τ) + a·sin(2πft) after t_start, over 100 whole periods: the
+  // second half (50 periods, from 0.06 s) is the settled window, where the slow approach's
+  // tail (A = 5a, τ = 2 ms: e^−25 of it is left) is gone. About its mean: RMS a/√2, whatever
+  // the offset m; peak-to-peak 2a. Before t_start, e = 1 (the settle) counts for neither.
+  const double mean = 0.3e-9, a = 2e-9, tail = 5 * a, tau = 2e-3, f = 1e3, t_start = 0.01, dt = 1e-7;
   MetricsConfig c;
   c.hold = HoldShape{t_start};
-  const Metrics m = feed(c, t_start + 100 / f, dt,
-                         [&](double t) { return t < t_start ? 1.0 : mean + a * std::sin(2 * kPi * f * t); },
-                         [](double) { return 0.0; });
-  EXPECT_NEAR(m.at("hold_noise_rms_m"), std::sqrt(mean * mean + a * a / 2), 1e-6 * a);
+  const Metrics m = feed(c, t_start + 100 / f, dt, [&](double t) {
+    return t < t_start ? 1.0 : mean + tail * std::exp(-(t - t_start) / tau) + a * std::sin(2 * kPi * f * t);
+  }, [](double) { return 0.0; });
+  EXPECT_NEAR(m.at("hold_noise_rms_m"), a / std::sqrt(2.0), 1e-6 * a);
   EXPECT_NEAR(m.at("hold_noise_pp_m"), 2 * a, 1e-6 * a);
+  // The RMS of e over the whole window, offset and tail included, is rmse_m's and larger.
+  EXPECT_GT(m.at("rmse_m"), 1.5 * m.at("hold_noise_rms_m"));
+}
+
+TEST(Metrics, ControlEffortIsTheRmsOfUAboutItsOperatingPoint) {
+  // u = 49 V + b·sin(2πft) over 100 whole periods: u_rms_v is dominated by the 49 V, the
+  // effort u_dev_rms_v is b/√2, to 1e-9 of b although b is 4e-7 of the operating point.
+  const double u0 = 49.0, b = 2e-5, f = 1e3, dt = 1e-6;
+  MetricsConfig c;
+  c.dt_s = dt;
+  c.rows = std::lround(0.1 / dt);
+  MetricsAccumulator acc(c);
+  for (long long i = 0; i < c.rows; ++i) acc.add(i * dt, 0, 0, u0 + b * std::sin(2 * kPi * f * (i * dt)), false);
+  const Metrics m = acc.finish();
+  EXPECT_NEAR(m.at("u_dev_rms_v"), b / std::sqrt(2.0), 1e-9 * b);
+  EXPECT_NEAR(m.at("u_rms_v"), std::sqrt(u0 * u0 + b * b / 2), 1e-12 * u0);
 }
 
 TEST(Metrics, RowsBeforeTheWindowAreNotPartOfTheTest) {

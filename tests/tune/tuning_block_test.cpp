@@ -20,7 +20,7 @@ nlohmann::json suite_json() {
     "plants": ["linear2"],
     "references": [{"name": "step", "label": "s1"}, {"name": "sine", "label": "sine"}],
     "sim": {"dt_s": 1e-6, "seeds": [0, 1, 2]},
-    "tuning": {"cost": {"rmse_m": {"weight": 1, "scale": "reference"}, "u_rms_v": {"weight": 0.01}},
+    "tuning": {"cost": {"rmse_m": {"weight": 1, "scale": "reference"}, "u_dev_rms_v": {"weight": 0.01}},
                "constraints": {"overshoot_pct": {"max": 5}, "status": "ok"},
                "train": {"seeds": [0, 1], "references": ["s1"]}, "holdout": {"seeds": [2]}}
   })");
