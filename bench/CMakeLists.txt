@@ -16,7 +16,7 @@ ctrlbench_layer_library(bench builtin_suites.cpp builtins.cpp case.cpp child_pro
   montecarlo/uncertainty.cpp preflight.cpp progress.cpp run_estimate.cpp runner.cpp shard/merge.cpp
   shard/shard.cpp suite.cpp)
 target_link_libraries(ctrlbench_bench PUBLIC ctrlbench_controllers ctrlbench_core
-                      ctrlbench_framework ctrlbench_plants ctrlbench_references ctrlbench_results
+                      ctrlbench_framework ctrlbench_metrics ctrlbench_plants ctrlbench_references ctrlbench_results
                       ctrlbench_sim)
 # SHA-256 of a suite, for the identity of its shards.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)

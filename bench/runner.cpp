@@ -19,6 +19,7 @@
 #include "core/exception_text.hpp"
 #include "core/json_file.hpp"
 #include "core/worker_pool.hpp"
+#include "metrics/loop_health.hpp"
 #include "results/context.hpp"
 #include "sim/simulate.hpp"
 
@@ -50,6 +51,13 @@ Trace simulate_into(report::Run& run, SampledPlant& plant, Controller& controlle
   run.diverged_at_s = trace.diverged_at_s;
   run.cause = trace.cause;
   run.metrics = metrics.finish();
+  // A limit cycle never diverges: judged on its metrics (metrics/loop_health.hpp).
+  if (!trace.diverged) {
+    if (const auto failure = loop_failure(run.metrics, metrics.reference_excursion())) {
+      run.status = failure->status;
+      run.cause = failure->cause;
+    }
+  }
   run.frequency_response = metrics.frequency_response();
   return trace;
 }

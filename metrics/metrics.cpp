@@ -146,7 +146,10 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
     t_first_ = t;
     u_prev_ = u;
     u0_ = u;
+    r_min_ = r_max_ = r;
   }
+  r_min_ = std::min(r_min_, r);
+  r_max_ = std::max(r_max_, r);
   sum_e2_ += e * e;
   sum_abs_ += a;
   sum_t_abs_ += t * a;

@@ -45,6 +45,9 @@ class MetricsAccumulator {
   Metrics finish() const;
   /// The stepped sine's response, one point per segment measured (empty for other references).
   std::vector<FrequencyPoint> frequency_response() const;
+  /// The reference's peak to peak over the window (0 before any row): the scale a loop's error
+  /// is judged against (loop_health.hpp).
+  double reference_excursion() const noexcept { return n_ ? r_max_ - r_min_ : 0.0; }
 
  private:
   struct Settling {  // one step's (or stair's) transient
@@ -68,6 +71,7 @@ class MetricsAccumulator {
   double tail_sum_ = 0;
   double u_max_ = 0, sum_u2_ = 0, tv_ = 0, u_prev_ = 0, t_first_ = 0, t_last_ = 0;
   double y_last_ = 0;
+  double r_min_ = 0, r_max_ = 0;
   Settling step_;
   double post_rise_max_ = 0;  // largest |e| once the step's output reached 90 %
   // Scan: the central 80 % of each whole ramp.

@@ -5,6 +5,7 @@
 
 #include "core/exception_text.hpp"
 #include "core/worker_pool.hpp"
+#include "metrics/loop_health.hpp"
 #include "sim/simulate.hpp"
 
 namespace ctrlbench::tune {
@@ -31,9 +32,11 @@ CaseOutcome run_case(const Suite& s, const Registries& reg, const ComponentSpec&
     sim.decimation = static_cast<int>(std::clamp<long long>(c.steps, 1, 1'000'000'000));
     MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, c.steps));
     const Trace trace = simulate(*plant, *controller, *reference, sim, &metrics);
-    out.ok = !trace.diverged;
-    if (!out.ok) out.why = "diverged: " + trace.cause;
     out.metrics = metrics.finish();
+    const auto failure = trace.diverged ? std::nullopt : loop_failure(out.metrics, metrics.reference_excursion());
+    out.ok = !trace.diverged && !failure;
+    if (trace.diverged) out.why = "diverged: " + trace.cause;
+    if (failure) out.why = failure->status + ": " + failure->cause;
   } catch (...) {  // a candidate a constructor refuses, a plugin's throw: infeasible, not fatal
     out.ok = false;
     out.why = "error: " + current_exception_text();

@@ -76,6 +76,38 @@ TEST(Runner, DivergedAndFailedCasesAreResultsAndTheSuiteGoesOn) {
   EXPECT_EQ(thrown.error, "reset failed on purpose");
 }
 
+TEST(Runner, ALimitCycleThatNeverDivergesIsAFailureAndCountsInTheFailureRate) {
+  // The nanopositioner's integral-dominated PID with 50 times its integral gain: clipped at
+  // the amplifier's limits the loop cycles between them and never leaves the finite range.
+  const nlohmann::json pid = {{"kp", 0}, {"kd", 150.8}, {"derivative_filter_hz", 6499}};
+  nlohmann::json hot = pid, cool = pid;
+  hot["ki"] = 6.17e10;
+  cool["ki"] = 1.23e9;
+  const nlohmann::json step = {{"name", "step"},
+                               {"label", "step_1um_at_50um"},
+                               {"params", {{"amplitude_m", 1e-6}, {"offset_m", 5e-5}, {"start_s", 0.01},
+                                           {"duration_s", 0.05}, {"approach_s", 0.1}, {"settle_s", 0.19}}}};
+  nlohmann::json j = {{"name", "limit_cycle"},
+                      {"controllers", {{{"name", "pid"}, {"label", "hot"}, {"params", hot}},
+                                       {{"name", "pid"}, {"label", "cool"}, {"params", cool}}}},
+                      {"plants", {"nanopositioner_100um"}},
+                      {"references", {step}},
+                      {"sim", {{"dt_s", 5e-5}}}};
+  const report::Report r = run(j, 2);
+  const auto& h = find(r, "hot/nanopositioner_100um/step_1um_at_50um");
+  EXPECT_EQ(h.status, "saturated");
+  EXPECT_GT(h.metrics.at("saturation_fraction"), 0.5);
+  EXPECT_NE(h.cause.find("sat at a limit"), std::string::npos) << h.cause;
+  EXPECT_EQ(find(r, "cool/nanopositioner_100um/step_1um_at_50um").status, "ok");
+  j["uncertainty"] = {{"samples", 4}, {"seed", 3}, {"plant", {{"k", {{"uniform_rel", {0.95, 1.05}}}}}}};
+  const report::Report mc = run(j, 2);
+  const auto& hs = find(mc, "hot/nanopositioner_100um/step_1um_at_50um").samples;
+  ASSERT_TRUE(hs);
+  EXPECT_EQ(hs->status, std::vector<std::string>(4, "saturated"));
+  EXPECT_EQ(hs->failure_rate, 1.0);
+  EXPECT_EQ(find(mc, "cool/nanopositioner_100um/step_1um_at_50um").samples->failure_rate, 0.0);
+}
+
 TEST(Runner, TimingOrdersItsQuantilesAndJudgesTheBudget) {
   const nlohmann::json j = {{"name", "timing"},
                             {"controllers", {"pid", "slow_test"}},

@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// A loop that failed without diverging. With the amplifier's clipping and slew limit an
+/// unstable loop becomes a bounded limit cycle: the state never leaves the finite range, the
+/// run ends "ok", and its samples set a controller's means (ADRC's 634 % mean overshoot on
+/// 1-3 % of drawn nanopositioners, median 9.9 %). So a run that ended ok is judged once more on
+/// its metrics, and is a failure, counted in the failure rate like a divergence, when
+/// - "saturated": its command sat at a limit for more than kSaturatedFraction of the
+///   evaluation window (saturation_fraction), or
+/// - "off_track": its RMS error over the window exceeds kOffTrackErrorRatio times the
+///   reference's excursion over the window (peak to peak of r): whether by growth or by a
+///   standing offset, the loop did not follow what it was asked to. A reference that does not
+///   move over the window (a hold) is judged by the first rule alone.
+
+#include <optional>
+#include <string>
+
+#include "metrics/metrics.hpp"
+
+namespace ctrlbench {
+
+inline constexpr double kSaturatedFraction = 0.5;
+inline constexpr double kOffTrackErrorRatio = 10.0;
+
+struct LoopFailure {
+  std::string status;  ///< "saturated" or "off_track"
+  std::string cause;   ///< the rule and the values that broke it
+};
+
+/// The failure of a run that ended ok, from its metrics and the reference's excursion over
+/// the window (MetricsAccumulator::reference_excursion()); nothing when the loop is healthy.
+std::optional<LoopFailure> loop_failure(const Metrics& metrics, double reference_excursion_m);
+
+}  // namespace ctrlbench
