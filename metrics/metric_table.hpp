@@ -22,6 +22,13 @@ enum class Direction { lower, higher, abs_lower, two_sided, informational, ignor
 /// of a Monte Carlo run's samples (results/monte_carlo.hpp).
 enum class Origin { accumulator, samples };
 
+/// What a metric's missing value (null: the sample ran ok but the metric has no value) means
+/// when two samples are compared. `worst`: the event never happened and that is worse than
+/// any value (a step that never settles loses to one that settles, however late);
+/// `undefined`: nothing to rank (a hold's noise with no hold rows, a bandwidth with no −3 dB
+/// crossing below the grid's top), the pair is left out.
+enum class Missing { undefined, worst };
+
 struct MetricInfo {
   std::string_view name;         ///< JSON key; carries its unit
   std::string_view unit;         ///< SI unit, "1" for a ratio or a count
@@ -33,6 +40,7 @@ struct MetricInfo {
   const char* format;            ///< printf format of the scaled value
   std::string_view description;  ///< one line for --help and docs/suites.md
   Origin origin;
+  Missing missing;               ///< what a null means in a comparison
 };
 
 /// Every metric, in the order docs/suites.md lists them.

@@ -51,11 +51,35 @@ void summarize_run(Run& run, stats::Bootstrap& bootstrap) {
   run.metrics.clear();
   for (const auto& [name, values] : s.metrics) {
     const std::vector<double> ok = ok_values(s, values);
-    const stats::Summary sum = stats::summarize(ok, direction_of(name) != Direction::higher, bootstrap);
+    stats::Summary sum = stats::summarize(ok, direction_of(name) != Direction::higher, bootstrap);
+    sum.n_samples = count;
     s.aggregates[name] = sum;
     run.metrics[name] = sum.mean;
   }
   run.metrics["failure_rate"] = s.failure_rate;
+}
+
+// What one sample of a pair contributes to a metric's comparison.
+enum class Outcome { value, worst, unranked };
+
+Outcome outcome_of(const std::string& status, double value, bool missing_is_worst) {
+  if (status != "ok") return Outcome::worst;  // a failed sample loses to any that ran ok
+  if (std::isfinite(value)) return Outcome::value;
+  return missing_is_worst ? Outcome::worst : Outcome::unranked;
+}
+
+// The pairs a missing value or a failure decides, added to the defined pairs' verdict.
+void add_decided_by_missing(Outcome a, Outcome b, stats::Paired& p) {
+  if (a == Outcome::unranked || b == Outcome::unranked || (a == Outcome::value && b == Outcome::value)) return;
+  ++p.n_pairs;
+  ++p.decided_by_missing;
+  if (a == b) {
+    ++p.ties;
+  } else if (a == Outcome::value) {
+    ++p.a_wins;
+  } else {
+    ++p.b_wins;
+  }
 }
 
 void pair_runs(const Run& a, const Run& b, std::vector<PairVerdict>& out, stats::Bootstrap& bootstrap) {
@@ -66,14 +90,23 @@ void pair_runs(const Run& a, const Run& b, std::vector<PairVerdict>& out, stats:
     const Direction d = direction_of(name);
     if (it == sb.metrics.end()) continue;
     if (d != Direction::lower && d != Direction::higher && d != Direction::abs_lower) continue;
+    const MetricInfo* info = find_metric(name);
+    const bool missing_is_worst = info && info->missing == Missing::worst;
     std::vector<double> xa, xb;
+    std::vector<std::pair<Outcome, Outcome>> undefined;
     for (std::size_t i = 0; i < sa.status.size(); ++i) {
       const double x = va[i], y = it->second[i];
-      if (sa.status[i] != "ok" || sb.status[i] != "ok" || !std::isfinite(x) || !std::isfinite(y)) continue;
+      const Outcome oa = outcome_of(sa.status[i], x, missing_is_worst), ob = outcome_of(sb.status[i], y, missing_is_worst);
+      if (oa != Outcome::value || ob != Outcome::value) {
+        undefined.emplace_back(oa, ob);
+        continue;
+      }
       xa.push_back(d == Direction::abs_lower ? std::abs(x) : x);
       xb.push_back(d == Direction::abs_lower ? std::abs(y) : y);
     }
-    v.metrics[name] = stats::paired(xa, xb, d != Direction::higher, bootstrap);
+    stats::Paired p = stats::paired(xa, xb, d != Direction::higher, bootstrap);
+    for (const auto& [oa, ob] : undefined) add_decided_by_missing(oa, ob, p);
+    v.metrics[name] = p;
   }
   out.push_back(std::move(v));
 }
@@ -124,7 +157,7 @@ nlohmann::json to_json(const SampleSet& s) {
   for (const auto& [k, v] : s.drawn) drawn[k] = numbers(v);
   for (const auto& [k, v] : s.metrics) metrics[k] = numbers(v);
   for (const auto& [k, a] : s.aggregates) {
-    aggregates[k] = {{"n", a.n},           {"mean", number(a.mean)}, {"median", number(a.median)},
+    aggregates[k] = {{"n", a.n},           {"n_samples", a.n_samples}, {"mean", number(a.mean)}, {"median", number(a.median)},
                      {"p5", number(a.p5)}, {"p95", number(a.p95)},   {"worst", number(a.worst)},
                      {"mean_ci95", interval(a.mean_ci)}, {"median_ci95", interval(a.median_ci)}};
   }
@@ -149,6 +182,7 @@ SampleSet samples_from_json(const nlohmann::json& j) {
   for (const auto& [k, a] : j.at("aggregates").items()) {
     stats::Summary sum;
     sum.n = a.at("n").get<std::size_t>();
+    sum.n_samples = a.contains("n_samples") ? a.at("n_samples").get<std::size_t>() : count;  // before: not written
     sum.mean = number(a.at("mean"));
     sum.median = number(a.at("median"));
     sum.p5 = number(a.at("p5"));
@@ -164,15 +198,17 @@ SampleSet samples_from_json(const nlohmann::json& j) {
 nlohmann::json to_json(const PairVerdict& p) {
   nlohmann::json metrics = nlohmann::json::object();
   for (const auto& [k, m] : p.metrics) {
-    const double n = static_cast<double>(m.n);
+    const double n = static_cast<double>(m.n_pairs);
     metrics[k] = {{"n", m.n},
+                  {"n_pairs", m.n_pairs},
+                  {"decided_by_missing", m.decided_by_missing},
                   {"mean_diff", number(m.mean_diff)},
                   {"ci95", interval(m.ci)},
                   {"excludes_zero", m.excludes_zero()},
                   {"a_wins", m.a_wins},
                   {"b_wins", m.b_wins},
                   {"ties", m.ties},
-                  {"a_win_rate", number(m.n ? static_cast<double>(m.a_wins) / n : kNaN)}};
+                  {"a_win_rate", number(m.n_pairs ? static_cast<double>(m.a_wins) / n : kNaN)}};
   }
   return {{"a", p.a}, {"b", p.b}, {"metrics", metrics}};
 }
@@ -189,7 +225,15 @@ PairVerdict pair_from_json(const nlohmann::json& j) {
     v.a_wins = m.at("a_wins").get<std::size_t>();
     v.b_wins = m.at("b_wins").get<std::size_t>();
     v.ties = m.at("ties").get<std::size_t>();
-    if (v.a_wins + v.b_wins + v.ties != v.n) throw std::runtime_error("pairs: " + k + ": wins and ties do not add up to n");
+    // Reports before missing values were counted have neither: every pair was a defined one.
+    v.n_pairs = m.contains("n_pairs") ? m.at("n_pairs").get<std::size_t>() : v.n;
+    v.decided_by_missing = m.contains("decided_by_missing") ? m.at("decided_by_missing").get<std::size_t>() : 0;
+    if (v.a_wins + v.b_wins + v.ties != v.n_pairs) {
+      throw std::runtime_error("pairs: " + k + ": wins and ties do not add up to n_pairs");
+    }
+    if (v.decided_by_missing > v.n_pairs || v.n_pairs - v.decided_by_missing != v.n) {
+      throw std::runtime_error("pairs: " + k + ": n_pairs is not n plus decided_by_missing");
+    }
     p.metrics[k] = v;
   }
   return p;

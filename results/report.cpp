@@ -249,13 +249,27 @@ std::string format_metric(const Run& run, std::string_view key, const char* miss
   char buf[48];
   std::snprintf(buf, sizeof buf, info.format, it->second * info.scale);
   std::string out = buf;
-  // A Monte Carlo run's metric is a mean: shown with the half-width of its 95 % interval.
+  // A Monte Carlo run's metric is a mean over the samples with a value: shown with its 95 %
+  // interval as [lo, hi] and on how many of the samples it stands, "n too small" below the
+  // fewest an interval is given from.
   if (run.samples) {
     const auto agg = run.samples->aggregates.find(std::string(key));
-    if (agg != run.samples->aggregates.end() && std::isfinite(agg->second.mean_ci.lo) && std::isfinite(agg->second.mean_ci.hi)) {
-      std::snprintf(buf, sizeof buf, info.format, 0.5 * (agg->second.mean_ci.hi - agg->second.mean_ci.lo) * info.scale);
-      out += " ±";
-      out += buf;
+    if (agg != run.samples->aggregates.end()) {
+      const stats::Summary& a = agg->second;
+      if (std::isfinite(a.mean_ci.lo) && std::isfinite(a.mean_ci.hi)) {
+        char lo[32], hi[32];
+        std::snprintf(lo, sizeof lo, info.format, a.mean_ci.lo * info.scale);
+        std::snprintf(hi, sizeof hi, info.format, a.mean_ci.hi * info.scale);
+        out += std::string(" [") + lo + ", " + hi + "]";
+      } else {
+        out += " (n too small)";
+      }
+      out += " n=";
+      out += std::to_string(a.n);
+      if (a.n_samples != a.n) {
+        out += '/';
+        out += std::to_string(a.n_samples);
+      }
     }
   }
   return out;

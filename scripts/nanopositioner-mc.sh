@@ -29,6 +29,6 @@ echo "scan RMS at 50 Hz (nm): mean [95 % interval of the mean], failures"
 jq -r '.runs[] | select(.reference == "scan_80um_50hz" or (.id | contains("/scan_80um_50hz")))
   | .samples.aggregates.scan_rmse_m as $a
   | "\(.id)  \($a.mean * 1e9 * 1000 | round / 1000) [\($a.mean_ci95[0] * 1e9 * 1000 | round / 1000), \($a.mean_ci95[1] * 1e9 * 1000 | round / 1000)]  fail \(.samples.failure_rate * 100) %"' "$out"
-echo "win rates in scan RMS at 50 Hz (a beats b, b beats a, ties; of n samples both ok):"
+echo "win rates in scan RMS at 50 Hz (a beats b, b beats a, ties; of n pairs, of which decided by a failure):"
 jq -r '.pairs[] | select(.a | contains("/scan_80um_50hz")) | .metrics.scan_rmse_m as $m
-  | "\(.a) vs \(.b | split("/")[0]): \($m.a_wins) / \($m.b_wins) / \($m.ties) of \($m.n)"' "$out"
+  | "\(.a) vs \(.b | split("/")[0]): \($m.a_wins) / \($m.b_wins) / \($m.ties) of \($m.n_pairs // $m.n) (\($m.decided_by_missing // 0) by a failure)"' "$out"

@@ -107,6 +107,10 @@ Summary summarize(std::span<const double> values, bool worst_is_max, Bootstrap& 
   s.p5 = quantile_sorted(v, 0.05);
   s.p95 = quantile_sorted(v, 0.95);
   s.worst = worst_is_max ? v.back() : v.front();
+  if (v.size() < kMinIntervalN) {
+    s.mean_ci = s.median_ci = {kNaN, kNaN};
+    return s;
+  }
   const Bootstrap::Ci ci = bootstrap.ci(values);
   s.mean_ci = ci.mean;
   s.median_ci = ci.median;
@@ -130,8 +134,9 @@ Paired paired(std::span<const double> a, std::span<const double> b, bool lower_i
       ++p.b_wins;
     }
   }
+  p.n_pairs = p.n;
   p.mean_diff = p.n ? sum / static_cast<double>(p.n) : kNaN;
-  p.ci = bootstrap.mean_ci(d);
+  p.ci = p.n >= kMinIntervalN ? bootstrap.mean_ci(d) : Interval{kNaN, kNaN};
   return p;
 }
 

@@ -163,7 +163,7 @@ std::vector<WinMatrix> win_matrices(const Report& r, const std::vector<const Run
     m.tie = m.win;
     for (const PairVerdict& p : r.pairs) {
       const auto metric_it = p.metrics.find(metric);
-      if (metric_it == p.metrics.end() || metric_it->second.n == 0) continue;
+      if (metric_it == p.metrics.end() || metric_it->second.n_pairs == 0) continue;
       auto index = [&](const std::string& id) {
         return static_cast<std::size_t>(std::find_if(in.begin(), in.end(), [&](const Run* run) { return run->id == id; }) -
                                         in.begin());
@@ -171,7 +171,7 @@ std::vector<WinMatrix> win_matrices(const Report& r, const std::vector<const Run
       const std::size_t a = index(p.a), b = index(p.b);
       if (a == k || b == k) continue;
       const stats::Paired& v = metric_it->second;
-      const double n = static_cast<double>(v.n);
+      const double n = static_cast<double>(v.n_pairs);
       m.win[a][b] = static_cast<double>(v.a_wins) / n;
       m.win[b][a] = static_cast<double>(v.b_wins) / n;
       m.tie[a][b] = m.tie[b][a] = static_cast<double>(v.ties) / n;

@@ -34,7 +34,9 @@ void write_distributions(const std::vector<const Run*>& runs, const std::string&
 void write_win_matrix(const WinMatrix& m, const char* header, std::ostream& body) {
   body << "<p>Win rates in " << html_escape(header) << " on " << html_escape(m.group.substr(1))
        << ": the share of the samples (the same plant and noise for both) where the row's controller is better "
-          "than the column's; row against column, column against row and ties add up to 100 %.</p>\n<table><tr><th>"
+          "than the column's; row against column, column against row and ties add up to 100 %. A sample that ran ok "
+          "beats one that failed, and a value beats a missing one where missing is worse (a step that never settles); "
+          "both failed is a tie.</p>\n<table><tr><th>"
           "wins against</th>";
   for (const std::string& label : m.labels) body << "<th>" << html_escape(label) << "</th>";
   body << "</tr>\n";

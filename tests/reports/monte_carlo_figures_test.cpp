@@ -134,20 +134,29 @@ TEST(WinMatrix, WinsBothWaysAndTiesAddUpToOne) {
       EXPECT_NEAR(m.win[i][j] + m.win[j][i] + m.tie[i][j], 1.0, 1e-15) << i << " " << j;
     }
   }
-  // a and b round alike in most samples (ties); a is lower than c in every one of them.
+  // a and b round alike in most samples (ties); a is lower than c in every sample that ran
+  // ok, and the diverged sample, diverged for both, is a tie.
   EXPECT_GT(m.tie[0][1], 0.3);
-  EXPECT_EQ(m.win[0][2], 1.0);
   EXPECT_EQ(m.win[2][0], 0.0);
-  // Against a direct count over the ok samples.
+  // Against a direct count over every sample: both failed is a tie, one failed loses.
   const auto& a = r.runs[0].samples->metrics.at("rmse_m");
   const auto& b = r.runs[1].samples->metrics.at("rmse_m");
-  std::size_t a_wins = 0, n = 0;
+  const auto& sa = r.runs[0].samples->status;
+  const auto& sb = r.runs[1].samples->status;
+  std::size_t a_wins = 0, ties = 0;
   for (std::size_t i = 0; i < kN; ++i) {
-    if (r.runs[0].samples->status[i] != "ok") continue;
-    ++n;
+    const bool a_ok = sa[i] == "ok", b_ok = sb[i] == "ok";
+    if (!a_ok || !b_ok) {
+      a_wins += a_ok && !b_ok;
+      ties += !a_ok && !b_ok;
+      continue;
+    }
     a_wins += a[i] < b[i];
+    ties += a[i] == b[i];
   }
-  EXPECT_DOUBLE_EQ(m.win[0][1], static_cast<double>(a_wins) / static_cast<double>(n));
+  EXPECT_DOUBLE_EQ(m.win[0][1], static_cast<double>(a_wins) / static_cast<double>(kN));
+  EXPECT_DOUBLE_EQ(m.tie[0][1], static_cast<double>(ties) / static_cast<double>(kN));
+  EXPECT_DOUBLE_EQ(m.win[0][2] + m.tie[0][2], 1.0);
 }
 
 TEST(Spearman, IsTheRankCorrelation) {

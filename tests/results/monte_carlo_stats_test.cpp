@@ -95,7 +95,9 @@ TEST(MonteCarloReport, AggregatesAndPairsRoundTripAndAreRecomputedAlike) {
   EXPECT_DOUBLE_EQ(r.runs[0].metrics.at("failure_rate"), 1.0 / 3);
   ASSERT_EQ(r.pairs.size(), 1u);
   EXPECT_EQ(r.pairs[0].metrics.at("rmse_m").a_wins, 1u);
-  EXPECT_EQ(r.pairs[0].metrics.at("rmse_m").ties, 1u);
+  EXPECT_EQ(r.pairs[0].metrics.at("rmse_m").ties, 2u);  // 3e-9 twice, and both diverged
+  EXPECT_EQ(r.pairs[0].metrics.at("rmse_m").n_pairs, 3u);
+  EXPECT_EQ(s.aggregates.at("rmse_m").n_samples, 3u);
   const nlohmann::json j = report::to_json(r);
   const report::Report back = report::from_json(j, "mc.json");
   EXPECT_EQ(report::to_json(back), j);
@@ -104,13 +106,90 @@ TEST(MonteCarloReport, AggregatesAndPairsRoundTripAndAreRecomputedAlike) {
   EXPECT_EQ(report::to_json(again), j);
 }
 
-TEST(MonteCarloReport, TablesShowTheMeanWithTheHalfWidthOfItsInterval) {
+TEST(MonteCarloReport, TablesShowTheMeanWithItsIntervalAndItsNOrThatNIsTooSmall) {
   const report::Report r = with_samples();
-  const auto& agg = r.runs[0].samples->aggregates.at("rmse_m");
-  char expected[64];
-  std::snprintf(expected, sizeof expected, "%.4g ±%.4g", agg.mean * 1e9, 0.5 * (agg.mean_ci.hi - agg.mean_ci.lo) * 1e9);
-  EXPECT_EQ(report::format_metric(r.runs[0], "rmse_m"), expected);
+  // Two of three samples have a value: no interval from two.
+  EXPECT_EQ(report::format_metric(r.runs[0], "rmse_m"), "2 (n too small) n=2/3");
   EXPECT_EQ(report::format_metric(r.runs[0], "failure_rate"), "33.3");
+  report::Report big = r;
+  report::SampleSet& s = *big.runs[0].samples;
+  s.status.assign(12, "ok");
+  s.drawn["k"].assign(12, 1.0);
+  s.metrics["rmse_m"].clear();
+  for (int i = 0; i < 12; ++i) s.metrics["rmse_m"].push_back(1e-9 * (1 + i % 3));
+  big.runs.resize(1);
+  report::summarize_samples(big);
+  const auto& agg = big.runs[0].samples->aggregates.at("rmse_m");
+  char expected[96];
+  std::snprintf(expected, sizeof expected, "%.4g [%.4g, %.4g] n=12", agg.mean * 1e9, agg.mean_ci.lo * 1e9,
+                agg.mean_ci.hi * 1e9);
+  EXPECT_EQ(report::format_metric(big.runs[0], "rmse_m"), expected);
+}
+
+TEST(Bootstrap, NoIntervalFromFewerThanTheDocumentedMinimum) {
+  stats::Bootstrap boot;
+  const std::vector<double> nine{1, 2, 3, 4, 5, 6, 7, 8, 9};
+  std::vector<double> ten = nine;
+  ten.push_back(10);
+  EXPECT_TRUE(std::isnan(stats::summarize(nine, true, boot).mean_ci.lo));
+  EXPECT_TRUE(std::isnan(stats::summarize(nine, true, boot).median_ci.hi));
+  EXPECT_LT(stats::summarize(ten, true, boot).mean_ci.lo, 5.5);
+  // Nine pairs of which a wins every one by 1: no interval, so not "significant".
+  const std::vector<double> b(9, 0.0);
+  const stats::Paired p = stats::paired(b, nine, true, boot);
+  EXPECT_EQ(p.a_wins, 9u);
+  EXPECT_TRUE(std::isnan(p.ci.lo));
+  EXPECT_FALSE(p.excludes_zero());
+}
+
+// Run a's and b's samples of one metric (NaN: no value) and statuses, paired.
+stats::Paired pair_of(const std::string& metric, const std::vector<double>& a, const std::vector<double>& b,
+                      const std::vector<std::string>& status_a, const std::vector<std::string>& status_b) {
+  report::Report r;
+  for (int k = 0; k < 2; ++k) {
+    report::Run run;
+    run.id = std::string(k ? "b" : "a") + "/p/step";
+    run.status = "ok";
+    report::SampleSet s;
+    s.seed = 1;
+    s.status = k ? status_b : status_a;
+    s.metrics[metric] = k ? b : a;
+    run.samples = s;
+    r.runs.push_back(run);
+  }
+  report::summarize_samples(r);
+  return r.pairs.at(0).metrics.at(metric);
+}
+
+TEST(MonteCarloReport, ASettledStepBeatsOneThatNeverSettlesAndAnOkSampleAFailedOne) {
+  const double none = std::nan("");
+  const std::vector<std::string> ok(6, "ok");
+  std::vector<std::string> b_status = ok;
+  b_status[5] = "saturated";
+  // Samples: defined (a wins), defined (b wins), a settles b not, b settles a not, neither
+  // settles, b failed.
+  const stats::Paired p =
+      pair_of("settling_time_s", {1, 3, 2, none, none, 4}, {2, 1, none, 5, none, 1}, ok, b_status);
+  EXPECT_EQ(p.n, 2u);  // the mean difference's pairs
+  EXPECT_EQ(p.n_pairs, 6u);
+  EXPECT_EQ(p.decided_by_missing, 4u);
+  EXPECT_EQ(p.a_wins, 3u);  // 1 < 2, settled against never, ok against saturated
+  EXPECT_EQ(p.b_wins, 2u);
+  EXPECT_EQ(p.ties, 1u);    // neither settles
+  EXPECT_DOUBLE_EQ(p.mean_diff, 0.5);
+  // rmse_m's missing value ranks nothing: that pair is left out, the failure still counts.
+  const stats::Paired q = pair_of("rmse_m", {1, 3, 2, none, 1, 4}, {2, 1, 1, 5, 1, 1}, ok, b_status);
+  EXPECT_EQ(q.n_pairs, 5u);
+  EXPECT_EQ(q.decided_by_missing, 1u);
+  EXPECT_EQ(q.a_wins + q.b_wins + q.ties, q.n_pairs);
+}
+
+TEST(MonteCarloReport, AReaderRefusesWinsThatDoNotAddUpToThePairs) {
+  nlohmann::json j = report::to_json(with_samples());
+  EXPECT_EQ(j["pairs"][0]["metrics"]["rmse_m"]["n_pairs"], 3);  // two ok pairs and the tie of two failures
+  EXPECT_EQ(j["pairs"][0]["metrics"]["rmse_m"]["decided_by_missing"], 1);
+  j["pairs"][0]["metrics"]["rmse_m"]["decided_by_missing"] = 5;
+  EXPECT_THROW(report::from_json(j, "mc.json"), std::exception);
 }
 
 TEST(MonteCarloReport, AReaderRefusesSamplesOfTheWrongLengthOrPairsOfUnknownRuns) {
