@@ -247,8 +247,33 @@ void judge_metric(const Pair& p, const std::string& name, const Policy& policy, 
   judge_means(p.b.id, name, *rule, bi->second, ni->second, c);
 }
 
-// The status, then every metric either run has, in name order.
+// Whether any sample that ended ok has a value of any metric.
+bool has_sample_values(const SampleSet& s) {
+  for (const auto& [name, values] : s.metrics) {
+    for (std::size_t i = 0; i < s.status.size(); ++i) {
+      if (s.status[i] == "ok" && std::isfinite(values[i])) return true;
+    }
+  }
+  return false;
+}
+
+// A Monte Carlo run is judged on its samples, and its means are theirs: a run with no sample,
+// or whose ok samples hold no value, would pass on means nothing supports. Samples that all
+// failed are judged (by the failure rate).
+void check_samples(const Run& r, const char* which, Comparison& c) {
+  if (!r.samples) return;
+  const SampleSet& s = *r.samples;
+  if (s.status.empty()) {
+    c.problems.push_back(r.id + ": the Monte Carlo run of the " + which + " has no samples: nothing to judge");
+  } else if (std::count(s.status.begin(), s.status.end(), "ok") > 0 && !has_sample_values(s)) {
+    c.problems.push_back(r.id + ": every metric of every ok sample is null in the " + which + ": nothing to judge");
+  }
+}
+
+// What the samples hold, the status, then every metric either run has, in name order.
 void judge_accuracy(const Pair& p, const Policy& policy, Comparison& c) {
+  check_samples(p.b, "base", c);
+  check_samples(p.n, "new report", c);
   judge_status(p.b, p.n, c);
   std::set<std::string> names;
   for (const auto& [k, v] : p.b.metrics) names.insert(k);
@@ -282,21 +307,30 @@ void judge_instructions(const Run& b, double next, double base, const char* what
 
 // Wall time is noisy: a change needs the Mann-Whitney test's p below alpha and the mean ratio
 // beyond 1 ± min_effect; slower is worse. Times of two hosts are judged only normalised.
-void judge_wall_time(const Gate& g, const Run& b, const Run& n, Comparison& c) {
+// Per-step times in the base that the new report lacks, or a base of 0 ns a step, cannot be
+// judged.
+void judge_wall_time(const Gate& g, const Pair& p, const Timing& tb, const Timing& tn, Comparison& c) {
   const Rule* rule = g.policy.rule_for("timing");
-  if (!rule || rule->direction == Direction::ignore) return;
-  const double mb = mean(b.timing->sketch_ns), mn = mean(n.timing->sketch_ns);
-  if (mb <= 0) return;
-  if (const std::string hb = timing_host(g.base, b), hn = timing_host(g.next, n); hb != hn) {
-    c.timed_on_other_hosts.push_back(b.id + ": " + hb + " -> " + hn);
+  if (!rule || rule->direction == Direction::ignore || tb.sketch_ns.empty()) return;
+  if (tn.sketch_ns.empty()) {
+    c.problems.push_back(p.b.id + ": per-step times are in the base, not measured in the new report");
+    return;
+  }
+  const double mb = mean(tb.sketch_ns), mn = mean(tn.sketch_ns);
+  if (!(mb > 0)) {
+    c.problems.push_back(p.b.id + ": the base's per-step times are all 0 ns: no ratio to judge");
+    return;
+  }
+  if (const std::string hb = timing_host(g.base, p.b), hn = timing_host(g.next, p.n); hb != hn) {
+    c.timed_on_other_hosts.push_back(p.b.id + ": " + hb + " -> " + hn);
     if (!g.normalize) return;
   }
   const double ratio = mn / mb, normalized = g.cal_ratio > 0 ? ratio / g.cal_ratio : 0.0;
-  const double p = mann_whitney_p(b.timing->sketch_ns, n.timing->sketch_ns);
-  if (p >= rule->alpha) return;
+  const double pv = mann_whitney_p(tb.sketch_ns, tn.sketch_ns);
+  if (pv >= rule->alpha) return;
   const double judged = g.normalize && g.cal_ratio > 0 ? normalized : ratio;
   if (!(judged > 1 + rule->min_effect || judged < 1 / (1 + rule->min_effect))) return;  // NaN: no change
-  c.changes.push_back({.id = b.id,
+  c.changes.push_back({.id = p.b.id,
                        .metric = "timing (mean step, ns)",
                        .verdict = verdict_of(Direction::lower, judged - 1),
                        .kind = Kind::wall_time,
@@ -304,7 +338,31 @@ void judge_wall_time(const Gate& g, const Run& b, const Run& n, Comparison& c) {
                        .next = mn,
                        .ratio = ratio,
                        .normalized_ratio = normalized,
-                       .p_value = p});
+                       .p_value = pv});
+}
+
+// The speed tests: instruction counts, and (but under --only instructions) wall time. A run
+// without timing judges as one with an empty timing. Where the scope asks for speed alone, a
+// base with nothing either test could judge is a problem, not a pass.
+void judge_speed(const Gate& g, const Pair& p, Comparison& c) {
+  const Timing none;
+  const Timing& tb = p.b.timing ? *p.b.timing : none;
+  const Timing& tn = p.n.timing ? *p.n.timing : none;
+  judge_instructions(p.b, tn.instructions_per_step, tb.instructions_per_step, "step", g.policy, c);
+  judge_instructions(p.b, tn.loop_instructions_per_step, tb.loop_instructions_per_step, "closed loop", g.policy, c);
+  const bool counts = tb.instructions_per_step > 0 || tb.loop_instructions_per_step > 0;
+  if (g.scope == Scope::instructions) {
+    if (!counts) {
+      c.problems.push_back(p.b.id + ": no instruction counts in the base (ctrlbench cost measures them): "
+                                    "--only instructions has nothing to judge");
+    }
+    return;
+  }
+  judge_wall_time(g, p, tb, tn, c);
+  if (g.scope == Scope::timing && !counts && tb.sketch_ns.empty()) {
+    c.problems.push_back(p.b.id + ": no per-step times or instruction counts in the base: "
+                                  "--only timing has nothing to judge");
+  }
 }
 
 // One matched pair: its parameter changes, then what the scope judges, in the order listed.
@@ -313,11 +371,7 @@ void judge_run(const Gate& g, const Run& b, const Run& n, Comparison& c) {
   const Pair p{.b = b, .n = n, .paired = b.samples && n.samples && same_draws(*b.samples, *n.samples)};
   if (b.samples && n.samples) ++(p.paired ? c.paired_runs : c.unpaired_runs);
   if (g.scope != Scope::timing && g.scope != Scope::instructions) judge_accuracy(p, g.policy, c);
-  if (g.scope == Scope::accuracy || !b.timing || !n.timing) return;
-  judge_instructions(b, n.timing->instructions_per_step, b.timing->instructions_per_step, "step", g.policy, c);
-  judge_instructions(b, n.timing->loop_instructions_per_step, b.timing->loop_instructions_per_step, "closed loop",
-                     g.policy, c);
-  if (g.scope != Scope::instructions) judge_wall_time(g, b, n, c);
+  if (g.scope != Scope::accuracy) judge_speed(g, p, c);
 }
 
 // A base run missing from the new report or a problem: what the gate could not judge.

@@ -77,6 +77,13 @@ Timing timing_from_json(const nlohmann::json& j) {
   t.repetitions = j.value("repetitions", std::size_t{0});
   t.p999_ns_worst_repetition = number(j.value("p999_ns_worst_repetition", nlohmann::json(0.0)));
   t.sketch_ns = j.value("sketch_ns", std::vector<double>{});
+  // compare judges these times: a negative or non-finite one is no measurement.
+  for (std::size_t i = 0; i < t.sketch_ns.size(); ++i) {
+    if (!(t.sketch_ns[i] >= 0) || !std::isfinite(t.sketch_ns[i])) {
+      throw std::runtime_error("timing.sketch_ns[" + std::to_string(i) + "]: " + nlohmann::json(t.sketch_ns[i]).dump() +
+                               "; a per-step time is a finite number of ns, at least 0");
+    }
+  }
   t.host = j.value("host", std::string());
   if (j.contains("histogram") && !j.at("histogram").is_null()) t.histogram = histogram_from_json(j.at("histogram"));
   t.instructions_per_step = j.value("instructions_per_step", 0.0);  // 0 in reports that predate it
