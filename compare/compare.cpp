@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -543,106 +542,6 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
     c.problems.push_back("no run of the new report has the id of a run of the base: reports of two suites?");
   }
   return c;
-}
-
-namespace {
-
-void write_param_changes(std::ostream& os, const Comparison& c, bool md) {
-  if (c.param_changes.empty()) return;
-  os << (md ? "**Parameters changed** (runs matched by id):\n\n| run | parameter | base | new |\n|---|---|---|---|\n"
-            : "parameters changed (runs matched by id):\n");
-  char line[512];
-  for (const auto& p : c.param_changes) {
-    const char* fmt = md ? "| %s | %s | %s | %s |\n" : "  %-34s %-26s %s -> %s\n";
-    std::snprintf(line, sizeof line, fmt, p.id.c_str(), p.param.c_str(), p.base.c_str(), p.next.c_str());
-    os << line;
-  }
-  os << "\n";
-}
-
-void write_monte_carlo_note(std::ostream& os, const Comparison& c, bool md) {
-  if (c.paired_runs + c.unpaired_runs == 0) return;
-  char line[512];
-  std::snprintf(line, sizeof line,
-                "%sMonte Carlo runs: accuracy judged by the interval of each mean's shift (a change: the interval "
-                "excludes 0 and the shift exceeds the tolerance), paired on the same draws for %zu run(s), unpaired "
-                "(Welch) for %zu; %zu shift(s) beyond tolerance were within the noise.%s\n\n",
-                md ? "*" : "", c.paired_runs, c.unpaired_runs, c.within_noise, md ? "*" : "");
-  os << line;
-}
-
-// A change's row; the verdict of a Monte Carlo mean says which interval judged it.
-std::string change_row(const Change& ch, bool md) {
-  char norm[32] = "-";
-  if (ch.normalized_ratio > 0) std::snprintf(norm, sizeof norm, "%.3f", ch.normalized_ratio);
-  std::string verdict(to_string(ch.verdict));
-  if (ch.rule != AccuracyRule::means) {
-    char ci[128];
-    std::snprintf(ci, sizeof ci, " (%s %.4g %% CI of the shift [%.4g, %.4g])", std::string(to_string(ch.rule)).c_str(),
-                  100 * ch.ci_level, ch.ci_lo, ch.ci_hi);
-    verdict += ci;
-  }
-  const char* fmt = md ? "| %s | %s | %.6g | %.6g | %.4g | %s | %s |\n" : "%-34s %-28s %12.6g %12.6g %8.4g %10s  %s\n";
-  char line[512];
-  std::snprintf(line, sizeof line, fmt, ch.id.c_str(), ch.metric.c_str(), ch.base, ch.next, ch.ratio, norm,
-                verdict.c_str());
-  return line;
-}
-
-void write_changes(std::ostream& os, const Comparison& c, bool md) {
-  if (c.changes.empty()) {
-    os << "no metric changed beyond the policy's tolerances\n";
-    return;
-  }
-  if (md) os << "| run | metric | base | new | ratio | normalized | verdict |\n|---|---|---|---|---|---|---|\n";
-  for (const auto& ch : c.changes) os << change_row(ch, md);
-}
-
-void write_host_warning(std::ostream& os, const Comparison& c, bool md) {
-  if (c.timed_on_other_hosts.empty()) return;
-  os << (md ? "\n**" : "") << "WARNING: " << c.timed_on_other_hosts.size()
-     << " run(s) timed on different hosts: raw per-step times of two machines are not comparable. Without "
-        "--normalize their timing was not judged; with it, only by the calibration-normalised ratio."
-     << (md ? "**" : "") << "\n";
-  for (const auto& what : c.timed_on_other_hosts) os << (md ? "- " : "  ") << what << "\n";
-}
-
-// How the REGRESSED line names an alarm: which test fired, and whether it is exact.
-std::string_view alarm_words(Kind k) {
-  switch (k) {
-    case Kind::wall_time: return "wall time (statistical test)";
-    case Kind::instructions: return "instruction count (exact)";
-    case Kind::accuracy: break;
-  }
-  return "accuracy";
-}
-
-void write_outcome(std::ostream& os, const Comparison& c) {
-  if (!c.regressed()) {
-    os << "ok: nothing regressed\n";
-    return;
-  }
-  os << "REGRESSED:";
-  const char* sep = " ";
-  for (const Kind kind : regressed_kinds(c)) {
-    os << sep << alarm_words(kind);
-    sep = ", ";
-  }
-  if (cannot_judge(c)) os << sep << "problems";
-  os << "\n";
-}
-
-}  // namespace
-
-void write_text(std::ostream& os, const Comparison& c, bool md) {
-  write_param_changes(os, c, md);
-  write_monte_carlo_note(os, c, md);
-  write_changes(os, c, md);
-  for (const auto& id : c.missing) os << (md ? "- " : "") << "missing in the new report: " << id << "\n";
-  for (const auto& id : c.added) os << (md ? "- " : "") << "new in the new report: " << id << "\n";
-  write_host_warning(os, c, md);
-  for (const auto& p : c.problems) os << (md ? "- " : "") << "cannot judge: " << p << "\n";
-  write_outcome(os, c);
 }
 
 nlohmann::json to_json(const Comparison& c) {
