@@ -1,10 +1,12 @@
 #include "bench/shard/merge.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <set>
 
+#include "bench/shard/shard_block.hpp"
 #include "core/config_error.hpp"
 
 namespace ctrlbench::report {
@@ -12,50 +14,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& source, const std::string& why) { throw ConfigError(source + ": " + why); }
 
-// The shard block of `in`, checked for shape; the index and count as numbers.
-struct Block {
-  std::size_t index = 0, count = 0, total_items = 0, samples_per_case = 1;
-  std::vector<std::size_t> items;
-  std::string suite_sha256;
-  nlohmann::json build;
-};
-
-Block read_block(const ShardInput& in) {
-  const nlohmann::json& j = in.report.shard;
-  if (!j.is_object()) fail(in.source, "not a shard report (no \"shard\" block: written by ctrlbench run --shard I/N?)");
-  Block b;
-  try {
-    b.index = j.at("index").get<std::size_t>();
-    b.count = j.at("count").get<std::size_t>();
-    b.total_items = j.at("total_items").get<std::size_t>();
-    b.samples_per_case = j.at("samples_per_case").get<std::size_t>();
-    b.items = j.at("items").get<std::vector<std::size_t>>();
-    b.suite_sha256 = j.at("suite_sha256").get<std::string>();
-    b.build = j.at("build");
-  } catch (const nlohmann::json::exception& e) {
-    fail(in.source, std::string("malformed \"shard\" block: ") + e.what());
-  }
-  if (b.count == 0 || b.index >= b.count) {
-    fail(in.source, "shard " + std::to_string(b.index) + "/" + std::to_string(b.count) + " is not a shard index");
-  }
-  if (b.samples_per_case == 0 || b.total_items % b.samples_per_case != 0) {
-    fail(in.source, std::to_string(b.total_items) + " items are not whole cases of " +
-                        std::to_string(b.samples_per_case) + " samples");
-  }
-  // Items increase: one run per case, its samples in order.
-  std::size_t cases = 0;
-  for (std::size_t n = 0; n < b.items.size(); ++n) {
-    if (n > 0 && b.items[n] <= b.items[n - 1]) fail(in.source, "the shard's items are not increasing");
-    cases += n == 0 || b.items[n] / b.samples_per_case != b.items[n - 1] / b.samples_per_case;
-  }
-  if (cases != in.report.runs.size()) {
-    fail(in.source, "items of " + std::to_string(cases) + " cases in the shard block but " +
-                        std::to_string(in.report.runs.size()) + " runs");
-  }
-  return b;
-}
-
-std::string name(const Block& b) { return std::to_string(b.index) + "/" + std::to_string(b.count); }
+std::string name(const ShardBlock& b) { return std::to_string(b.index) + "/" + std::to_string(b.count); }
 
 // A shard's run of a case and the samples it holds of it (their indices, increasing).
 struct Part {
@@ -73,24 +32,54 @@ std::size_t first_error(const Part& p, std::size_t none) {
   return none;
 }
 
+// The parts of one case agree with each other and with what a shard writes: one id, seed and
+// uncertainty seed, as many samples as the block gives, steps and wall times that are amounts
+// and whose sums hold. A Monte Carlo run without samples is one that failed before them (a
+// refused configuration, a lost process), never an ok run whose samples were taken out.
+void check_parts(const std::vector<Part>& parts, bool monte_carlo) {
+  const Run& first = *parts.front().run;
+  long long steps = 0;
+  double wall_s = 0;
+  for (const Part& p : parts) {
+    const Run& r = *p.run;
+    const std::string run = "run " + r.id;
+    if (r.id != first.id) fail(*p.source, run + " where another shard has " + first.id);
+    if (r.seed != first.seed) {
+      fail(*p.source, run + ": seed " + std::to_string(r.seed) + ", but another shard's has " + std::to_string(first.seed));
+    }
+    if (monte_carlo && !r.samples && r.status == "ok") fail(*p.source, run + " is ok but holds none of its samples");
+    if (r.samples && first.samples && r.samples->seed != first.samples->seed) {
+      fail(*p.source, run + ": samples.seed " + std::to_string(r.samples->seed) + ", but another shard's has " +
+                          std::to_string(first.samples->seed));
+    }
+    if (r.samples && r.samples->status.size() != p.samples.size()) {
+      fail(*p.source, run + " has " + std::to_string(r.samples->status.size()) +
+                          " samples but the shard block gives it " + std::to_string(p.samples.size()));
+    }
+    if (r.steps < 0 || __builtin_add_overflow(steps, r.steps, &steps)) {
+      fail(*p.source, run + ": sim.steps " + std::to_string(r.steps) + " is negative or overflows the case's total");
+    }
+    wall_s += r.wall_s;
+    if (!(r.wall_s >= 0) || !std::isfinite(wall_s)) {
+      fail(*p.source, run + ": sim.wall_s " + nlohmann::json(r.wall_s).dump() + " is not a time or overflows the total");
+    }
+  }
+}
+
 // A case whose samples ran in one or several shards, put back together as one process has it: the
 // samples in order, steps and wall time added up; trace, frequency response and timing are sample
 // 0's (its shard's run). The status follows the samples as in the runner, unless sample 0's
 // shard changed it afterwards (its timing or trace failed): then that shard's status and error.
-Run join_parts(const std::vector<Part>& parts, std::size_t samples) {
+Run join_parts(const std::vector<Part>& parts, std::size_t samples, bool monte_carlo) {
+  check_parts(parts, monte_carlo);
   const Part* zero = &parts.front();
   for (const Part& p : parts) {
-    if (p.run->id != zero->run->id) fail(*p.source, "run " + p.run->id + " where another shard has " + zero->run->id);
     if (p.samples.front() == 0) zero = &p;
   }
-  // A case that failed before its samples (a refused configuration, a lost process) has none.
+  // A case that failed before its samples has none.
   if (!zero->run->samples) return *zero->run;
   for (const Part& p : parts) {
     if (!p.run->samples) return *p.run;
-    if (p.run->samples->status.size() != p.samples.size()) {
-      fail(*p.source, "run " + p.run->id + " has " + std::to_string(p.run->samples->status.size()) +
-                          " samples but the shard block gives it " + std::to_string(p.samples.size()));
-    }
   }
   Run out = *zero->run;
   SampleSet& joined = *out.samples;
@@ -130,13 +119,13 @@ Run join_parts(const std::vector<Part>& parts, std::size_t samples) {
 
 // The shards are of one partition of one suite, built by one binary, each index once and none
 // missing: shard index → its position in `shards`.
-std::map<std::size_t, std::size_t> check_one_partition(const std::vector<Block>& blocks,
+std::map<std::size_t, std::size_t> check_one_partition(const std::vector<ShardBlock>& blocks,
                                                        const std::vector<ShardInput>& shards) {
-  const Block& first = blocks.front();
+  const ShardBlock& first = blocks.front();
   const std::string& first_source = shards.front().source;
   std::map<std::size_t, std::size_t> by_index;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
-    const Block& b = blocks[k];
+    const ShardBlock& b = blocks[k];
     const std::string& source = shards[k].source;
     if (b.suite_sha256 != first.suite_sha256) {
       fail(source, "foreign shard: suite sha256 " + b.suite_sha256 + ", but " + first_source + " has " +
@@ -162,18 +151,24 @@ std::map<std::size_t, std::size_t> check_one_partition(const std::vector<Block>&
 }
 
 // Every item exactly once; each case's parts, in the order of their samples.
-std::vector<std::vector<Part>> parts_of_cases(const std::vector<Block>& blocks, const std::vector<ShardInput>& shards) {
+std::vector<std::vector<Part>> parts_of_cases(const std::vector<ShardBlock>& blocks, const std::vector<ShardInput>& shards) {
   const std::size_t per_case = blocks.front().samples_per_case;
   const std::size_t total = blocks.front().total_items;
+  // Before anything is sized by total_items: the shards must hold that many items, or a block
+  // could ask for any amount of memory.
+  std::size_t held = 0;
+  for (const ShardBlock& b : blocks) held += b.items.size();
+  if (held != total) {
+    throw ConfigError("merge: the shards hold " + std::to_string(held) + " items, but their blocks give total_items " +
+                      std::to_string(total) + " (an item in no shard, or in two)");
+  }
   std::vector<bool> covered(total, false);
   std::vector<std::vector<Part>> parts(total / per_case);
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     std::size_t run = 0;
     for (std::size_t n = 0; n < blocks[k].items.size(); ++n) {
       const std::size_t item = blocks[k].items[n];
-      if (item >= covered.size() || covered[item]) {
-        fail(shards[k].source, "item " + std::to_string(item) + " is not an item of this suite's partition, or is in two shards");
-      }
+      if (covered[item]) fail(shards[k].source, "item " + std::to_string(item) + " is in two shards");
       covered[item] = true;
       std::vector<Part>& of_case = parts[item / per_case];
       if (n > 0 && item / per_case == blocks[k].items[n - 1] / per_case) {
@@ -183,19 +178,16 @@ std::vector<std::vector<Part>> parts_of_cases(const std::vector<Block>& blocks, 
       }
     }
   }
-  for (std::size_t i = 0; i < covered.size(); ++i) {
-    if (!covered[i]) throw ConfigError("merge: item " + std::to_string(i) + " is in no shard");
-  }
-  return parts;
+  return parts;  // `total` items, each once: every item is covered
 }
 
 }  // namespace
 
 Report merge_shards(const std::vector<ShardInput>& shards) {
   if (shards.empty()) throw ConfigError("merge: no shard reports given");
-  std::vector<Block> blocks;
-  for (const auto& in : shards) blocks.push_back(read_block(in));
-  const Block& first = blocks.front();
+  std::vector<ShardBlock> blocks;
+  for (const auto& in : shards) blocks.push_back(read_shard_block(in.report.shard, in.report.runs.size(), in.source));
+  const ShardBlock& first = blocks.front();
   const auto by_index = check_one_partition(blocks, shards);
   const auto parts = parts_of_cases(blocks, shards);
   std::set<std::string> hosts;
@@ -214,8 +206,11 @@ Report merge_shards(const std::vector<ShardInput>& shards) {
     out.suite["as_run"]["suite_sha256"] = first.suite_sha256;
     out.suite["as_run"].erase("threads");
   }
+  // A suite of one sample a case is Monte Carlo too: its suite says so.
+  const bool monte_carlo =
+      first.samples_per_case > 1 || (out.suite.contains("uncertainty") && out.suite.at("uncertainty").is_object());
   for (const auto& of_case : parts) {
-    out.runs.push_back(join_parts(of_case, first.samples_per_case));
+    out.runs.push_back(join_parts(of_case, first.samples_per_case, monte_carlo));
   }
   // Aggregates and pairs need every sample of every controller: computed here, from the joined
   // samples, by the code one process runs.

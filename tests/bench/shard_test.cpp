@@ -1,6 +1,7 @@
 // Shards and their merge: a partition balanced by steps, and a merged report equal, bit for
 // bit in metrics, to the report of one process; every malformed set of shards refused.
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include <gmock/gmock.h>
@@ -10,6 +11,7 @@
 #include "bench/shard/merge.hpp"
 #include "bench/shard/shard.hpp"
 #include "core/config_error.hpp"
+#include "results/monte_carlo.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -329,6 +331,63 @@ TEST(Merge, MonteCarloShardsThatDisagreeWithTheirBlockAreRefused) {
   auto& items = bad[0].report.shard["items"];
   std::swap(items[0], items[1]);
   EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard0.json: the shard's items are not increasing"));
+}
+
+// A shard block is trusted for what the merge allocates and for what its runs are: every field
+// is checked as it is read, and the runs of one case must agree across shards.
+TEST(Merge, ForgedShardBlocksAreRefusedBeforeTheyAreTrusted) {
+  const Suite s = parse_suite(uneven_suite(), "test", registries());
+  const std::vector<report::ShardInput> three = shards(s, quick(), 3);
+  std::vector<report::ShardInput> bad = three;
+  for (auto& in : bad) in.report.shard["total_items"] = std::size_t{1} << 60;  // all agree: no foreign shard
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("the shards hold 36 items, but their blocks give total_items"));
+  for (const char* key : {"index", "count", "total_items", "samples_per_case"}) {
+    bad = three;
+    bad[1].report.shard[key] = -1;
+    const std::string message = message_of(bad);
+    EXPECT_THAT(message, ::testing::HasSubstr(std::string("shard1.json: shard.") + key +
+                                              ": expected an integer of at least 0, got -1"));
+    EXPECT_THAT(message, ::testing::Not(::testing::HasSubstr("18446744073709551615")));
+  }
+  bad = three;
+  bad[2].report.shard["items"][0] = -3;
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard2.json: shard.items[0]: expected an integer of at least 0, got -3"));
+  bad = three;
+  bad[0].report.shard["samples_per_case"] = report::kMaxSamplesPerRun + 1;
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard0.json: shard.samples_per_case: 10001, not in [1, 10000]"));
+  bad = three;
+  bad[0].report.shard["count"] = kMaxShards + 1;
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("is not a shard index"));
+}
+
+TEST(Merge, MonteCarloRunsOfOneCaseMustAgreeAcrossShards) {
+  const Suite s = parse_suite(monte_carlo_suite(), "test", registries());
+  const std::vector<report::ShardInput> three = shards(s, quick(), 3);
+  // Samples taken out of a shard's ok runs: not a case that failed before its samples.
+  std::vector<report::ShardInput> bad = three;
+  for (auto& run : bad[1].report.runs) {
+    if (run.status == "ok") run.samples.reset();
+  }
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard1.json: run "));
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("is ok but holds none of its samples"));
+  // Another seed, or another uncertainty seed, for the same case in one shard.
+  bad = three;
+  for (auto& run : bad[1].report.runs) run.seed += 100;
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr(": seed "));
+  bad = three;
+  for (auto& run : bad[1].report.runs) {
+    if (run.samples) run.samples->seed += 1;
+  }
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr(": samples.seed "));
+  // Steps that overflow the case's total when its shards' runs are added, or are negative.
+  bad = three;
+  for (auto& in : bad) {
+    for (auto& run : in.report.runs) run.steps = std::numeric_limits<long long>::max();
+  }
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("is negative or overflows the case's total"));
+  bad = three;
+  bad[0].report.runs[0].steps = -1;
+  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard0.json: run "));
 }
 
 }  // namespace
