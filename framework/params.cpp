@@ -1,10 +1,12 @@
 #include "framework/params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <set>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -236,6 +238,46 @@ ParamValues validate_params(const ParamSpecs& specs, const nlohmann::json& given
     out.values_.emplace(s.name, std::move(v));
   }
   return out;
+}
+
+namespace {
+
+// NaN is no default, for a parameter the code reads only where given (linear2's xi); an
+// infinite default is its range's unbounded end, a limit that is off (u_max_v); any other
+// default lies inside the range.
+bool default_in_range(double d, const Range& range) {
+  if (std::isnan(d)) return true;
+  if (std::isinf(d)) return d < 0 ? range.lo == d : range.hi == d;
+  return range.contains(d);
+}
+
+}  // namespace
+
+void check_specs(const ParamSpecs& specs, std::string_view owner) {
+  std::set<std::string_view> names;
+  for (const ParamSpec& s : specs) {
+    const std::string field = std::string(owner) + "." + s.name;
+    if (!names.insert(s.name).second) throw ConfigError(field + ": declared twice");
+    switch (s.type) {
+      case ParamType::number:
+      case ParamType::integer:
+        if (!default_in_range(s.default_number, s.range)) {
+          throw ConfigError(field + ": default " + refused_value(s.default_number) + " is outside its declared range " +
+                            s.range.to_string());
+        }
+        if (s.type == ParamType::integer && std::trunc(s.default_number) != s.default_number) {
+          throw ConfigError(field + ": default " + refused_value(s.default_number) + " is not an integer");
+        }
+        break;
+      case ParamType::choice:
+        if (std::find(s.choices.begin(), s.choices.end(), s.default_choice) == s.choices.end()) {
+          throw ConfigError(field + ": default \"" + s.default_choice + "\" is not one of its choices (" +
+                            join(s.choices, "|") + ")");
+        }
+        break;
+      case ParamType::boolean: break;
+    }
+  }
 }
 
 void require_in(std::string_view field, double value, const Range& range, std::string_view unit) {

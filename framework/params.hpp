@@ -115,6 +115,13 @@ class ParamValues {
 ParamValues validate_params(const ParamSpecs& specs, const nlohmann::json& given,
                             std::string_view owner);
 
+/// Checks a declaration, for what registers it (a plugin's is not the project's code): throws
+/// ConfigError naming `owner.name` for a name declared twice, a number or integer default that
+/// lies outside its range (an integer's not whole; NaN is "no default", for a parameter read
+/// only where given; an infinity is allowed as the range's unbounded end: a limit that is off),
+/// a choice default that is not one of its choices.
+void check_specs(const ParamSpecs& specs, std::string_view owner);
+
 /// Throws ConfigError "field = value is outside the allowed range (lo, hi) unit" unless
 /// `value` is finite and inside `range`. For checks in constructors used directly from code.
 void require_in(std::string_view field, double value, const Range& range,

@@ -33,6 +33,11 @@ class Registry {
   /// Adds an entry; a name that is already registered is an error naming both origins.
   void add(Entry entry) {
     check_name(entry.name, kind_ + " name from " + entry.origin);
+    if (entry.name.find('/') != std::string::npos) {  // as a suite's labels (bench/suite.cpp)
+      throw ConfigError(kind_ + " name from " + entry.origin + ": \"" + entry.name +
+                        "\" contains '/', which separates the parts of a case id");
+    }
+    check_specs(entry.specs, kind_ + " '" + entry.name + "' from " + entry.origin);
     check_text(entry.description, kind_ + " '" + entry.name + "' description", kMaxFreeTextBytes);
     if (const Entry* old = find(entry.name)) {
       throw ConfigError(kind_ + " '" + entry.name + "' from " + entry.origin +

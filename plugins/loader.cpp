@@ -13,7 +13,10 @@ namespace ctrlbench {
 void load_plugin(const std::string& path, Registries& registries) {
   if (!std::filesystem::exists(path)) throw ConfigError("plugin " + path + ": no such file");
   check_elf_file(path);  // a truncated file would be a SIGBUS inside dlopen
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  // dlopen searches the library path for a name without a slash: "x.so" would load whatever
+  // libx.so the search finds, not the file checked here. A slash makes it this file.
+  const std::string file = path.find('/') == std::string::npos ? "./" + path : path;
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     const char* why = dlerror();
     throw ConfigError("plugin " + path + ": not a loadable shared library (" + (why ? why : "dlopen failed") + ")");

@@ -1,5 +1,5 @@
 # Test plugins, built as the example is (MODULE libraries linked to ctrlbench::sdk).
-foreach(name good no_entry abi_mismatch duplicate misbehaving hostile throwing_register)
+foreach(name good no_entry abi_mismatch duplicate misbehaving hostile throwing_register slash_name bad_default)
   add_library(test_${name}_plugin MODULE ${name}_plugin.cpp)
   target_link_libraries(test_${name}_plugin PRIVATE ctrlbench::sdk ctrlbench_options)
   list(APPEND test_plugin_defs "PLUGIN_${name}=\"$<TARGET_FILE:test_${name}_plugin>\"")
@@ -8,7 +8,8 @@ endforeach()
 ctrlbench_test(plugins_tests plugin_loading_test.cpp)
 target_compile_definitions(plugins_tests PRIVATE ${test_plugin_defs} CTRLBENCH_EXE="$<TARGET_FILE:ctrlbench>")
 add_dependencies(plugins_tests ctrlbench test_good_plugin test_no_entry_plugin test_abi_mismatch_plugin
-                 test_duplicate_plugin test_misbehaving_plugin test_hostile_plugin test_throwing_register_plugin)
+                 test_duplicate_plugin test_misbehaving_plugin test_hostile_plugin test_throwing_register_plugin
+                 test_slash_name_plugin test_bad_default_plugin)
 
 # The whole user story: install ctrlbench, build examples/plugin against the installed
 # package as a separate project, run a suite with it.

@@ -66,6 +66,36 @@ TEST(Plugins, EachLoadingErrorNamesTheFileAndTheCause) {
   }
 }
 
+// What a plugin declares is checked as the built-ins' declarations are not: a name that would
+// split a case id, a default its own range refuses.
+TEST(Plugins, ADeclarationThatCannotBeRunIsALoadingError) {
+  const std::pair<std::string, std::string> cases[] = {
+      {PLUGIN_slash_name, "\"test/slashed\" contains '/', which separates the parts of a case id"},
+      {PLUGIN_bad_default, "controller 'test_bad_default' from " + std::string(PLUGIN_bad_default) +
+                               ".kp: default -1 is outside its declared range (0, inf)"},
+  };
+  for (const auto& [path, message] : cases) {
+    const Result r = run_ctrlbench("list --plugin " + path);
+    EXPECT_EQ(r.code, 2) << path << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr(message)) << path;
+  }
+}
+
+// A path without a slash names a file of the working directory, and that file is what is
+// loaded: not a library of the same name that dlopen's search (LD_LIBRARY_PATH first) finds.
+TEST(Plugins, APathWithoutASlashLoadsTheFileOfTheWorkingDirectory) {
+  const ctrlbench::testing::ScratchDir scratch("plugin_cwd");
+  fs::create_directory(scratch.path() / "work");
+  fs::create_directory(scratch.path() / "libs");
+  fs::copy_file(PLUGIN_good, scratch.path() / "work" / "plugin.so");
+  fs::copy_file(PLUGIN_duplicate, scratch.path() / "libs" / "plugin.so");  // fails to register if loaded
+  const Result r = ctrlbench::testing::run_command("cd " + (scratch.path() / "work").string() +
+                                                   " && LD_LIBRARY_PATH=" + (scratch.path() / "libs").string() + " " +
+                                                   CTRLBENCH_EXE + " list controllers --plugin plugin.so");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("test_proportional"));
+}
+
 TEST(Plugins, IsolateSurvivesACrashAndAHang) {
   const ctrlbench::testing::ScratchDir scratch("isolate");
   const fs::path& dir = scratch.path();
