@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "controllers/open_loop.hpp"
+#include "core/config_error.hpp"
 #include "framework/params.hpp"
 #include "references/waveforms.hpp"
 #include "sim/simulate.hpp"
@@ -64,7 +65,16 @@ HysteresisLoop measure_hysteresis_loop(SampledPlant& plant, double amplitude_v, 
   HysteresisLoop out;
   out.trace = simulate(plant, input, zero, sim);
   const Trace& tr = out.trace;
+  // A loop cut short has no last period to measure: its width and range would be numbers of
+  // nothing ("0.00 % of range").
+  if (tr.diverged) {
+    throw ConfigError("demo: the open loop diverged at t = " + format_value(tr.diverged_at_s) + " s (" + tr.cause +
+                      "): no hysteresis loop to measure; lower the amplitude");
+  }
   const std::size_t per_period = tr.size() / static_cast<std::size_t>(periods);
+  if (per_period < 2) {
+    throw ConfigError("demo.dt_s = " + format_value(dt_s) + " s leaves fewer than 2 trace rows a period");
+  }
   const std::size_t last = tr.size() - per_period;
   const auto [width, at] = loop_width(tr.u, tr.y, last, tr.size(), 400);
   const auto [lo, hi] = std::minmax_element(tr.y.begin() + static_cast<long>(last), tr.y.end());

@@ -1,9 +1,11 @@
 #include <cmath>
 #include <tuple>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "bench/builtins.hpp"
+#include "core/config_error.hpp"
 #include "sim/hysteresis_loop.hpp"
 
 namespace ctrlbench {
@@ -29,6 +31,21 @@ TEST(HysteresisLoop, Li2014LoopIsTenToFifteenPercentWideAndCloses) {
   // The output stays below the linear part's k·U: hysteresis takes away, eq. (30).
   EXPECT_LT(loop.range_m, 1.7339e-6 * 10.0);
   EXPECT_LT(loop.closure_m, 1e-2 * loop.width_m);
+}
+
+// 1e9 V drives li2014 past the 1 m divergence bound within a period: there is no loop, and
+// a width of 0 % of a range would be a number of nothing.
+TEST(HysteresisLoop, ADivergedLoopIsAnErrorNotAMeasurement) {
+  const Registries reg = builtin_registries();
+  auto plant = reg.plants.create("li2014", nullptr);
+  try {
+    measure_hysteresis_loop(*plant, 1e9, 1.0, 1e-4, 1);
+    FAIL() << "a diverged loop was measured";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("demo: the open loop diverged at t = "));
+  }
+  auto coarse = reg.plants.create("li2014", nullptr);
+  EXPECT_THROW(measure_hysteresis_loop(*coarse, 10.0, 1.0, 0.6, 1), ConfigError);  // 1 row a period
 }
 
 TEST(HysteresisLoop, Nanopositioner100umLoopWidthsAreThePublishedOnes) {
