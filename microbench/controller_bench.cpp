@@ -2,11 +2,16 @@
 // a recorded closed-loop run of li2014, and of the whole closed loop.
 #include <benchmark/benchmark.h>
 
+#include <memory>
+#include <stdexcept>
+#include <string>
+
 #include "bench/builtins.hpp"
 #include "controllers/fixed_power.hpp"
 #include "controllers/terminal_powers.hpp"
 #include "controllers/tsm_smdo.hpp"
-#include "sim/recorded_inputs.hpp"
+#include "core/exception_text.hpp"
+#include "sim/simulate.hpp"
 
 namespace {
 
@@ -15,14 +20,39 @@ using namespace ctrlbench;
 constexpr double kTs = 1e-8;
 constexpr std::size_t kSamples = 1 << 16;
 
-// The controller's own closed loop on li2014, 1 µm step, 5 ms at the paper's period.
+// Why a closed loop is no benchmark: its run stopped where it diverged.
+std::string diverged(const Trace& tr) {
+  return "the closed loop on li2014 diverged at t = " + format_value(tr.diverged_at_s) + " s (" + tr.cause + ")";
+}
+
+// The controller's own closed loop on li2014, 1 µm step, 5 ms at the paper's period, and the
+// inputs it saw (as record_inputs keeps them). Throws for a loop that diverged: inputs of a run
+// cut short are not the controller's work.
 std::vector<Sample> recorded(const Registries& reg, const std::string& controller) {
   auto plant = reg.plants.create("li2014", nullptr);
   auto c = reg.controllers.create(controller, nullptr);
   auto ref = reg.references.create("step_1um", nullptr);
   SimConfig sim;
   sim.dt_s = kTs;
-  return record_inputs(*plant, *c, *ref, sim, kSamples);
+  sim.input_samples = kSamples;
+  sim.decimation = 1'000'000'000;  // no trace rows needed
+  const Trace tr = simulate(*plant, *c, *ref, sim);
+  if (tr.diverged) throw std::runtime_error(diverged(tr));
+  return tr.inputs;
+}
+
+// Runs `body`, the benchmark's set-up; a throw skips the benchmark with the reason. A plugin's
+// constructor or reset may throw anything, and Google Benchmark catches nothing: an escaped
+// exception would abort the benchmarks after it too.
+template <class SetUp>
+bool set_up(benchmark::State& state, SetUp&& body) {
+  try {
+    body();
+    return true;
+  } catch (...) {
+    state.SkipWithError(("set-up: " + current_exception_text()).c_str());
+    return false;
+  }
 }
 
 // Throughput: the inputs are known in advance, so successive steps overlap in the core.
@@ -30,10 +60,14 @@ std::vector<Sample> recorded(const Registries& reg, const std::string& controlle
 // a finite u), so step k + 1 cannot start before step k ends, as in the closed loop. The
 // dependency itself adds a multiply and an add (≈ 2 ns) to each step.
 void BM_ControllerStep(benchmark::State& state, const Registries& reg, const std::string& name, bool latency) {
-  const std::vector<Sample> inputs = recorded(reg, name);
-  auto c = reg.controllers.create(name, nullptr);
-  auto plant = reg.plants.create("li2014", nullptr);
-  c->reset(plant->nominal(), kTs);
+  std::vector<Sample> inputs;
+  std::unique_ptr<Controller> c;
+  const bool ready = set_up(state, [&] {
+    inputs = recorded(reg, name);
+    c = reg.controllers.create(name, nullptr);
+    c->reset(reg.plants.create("li2014", nullptr)->nominal(), kTs);
+  });
+  if (!ready) return;
   std::size_t i = 0;
   double u = 0.0;
   for (auto _ : state) {
@@ -51,16 +85,30 @@ void BM_ControllerStep(benchmark::State& state, const Registries& reg, const std
 }
 
 void BM_ClosedLoop(benchmark::State& state, const Registries& reg, const std::string& controller) {
-  auto plant = reg.plants.create("li2014", nullptr);
-  auto c = reg.controllers.create(controller, nullptr);
-  auto ref = reg.references.create("step_1um", {{"duration_s", 1e-2}});  // 1e6 steps a run
+  std::unique_ptr<SampledPlant> plant;
+  std::unique_ptr<Controller> c;
+  std::unique_ptr<Reference> ref;
+  const bool ready = set_up(state, [&] {
+    plant = reg.plants.create("li2014", nullptr);
+    c = reg.controllers.create(controller, nullptr);
+    ref = reg.references.create("step_1um", {{"duration_s", 1e-2}});  // 1e6 steps a run
+  });
+  if (!ready) return;
   SimConfig sim;
   sim.dt_s = kTs;
   sim.decimation = 1'000'000;
   long long steps = 0;
-  for (auto _ : state) {
-    const Trace tr = simulate(*plant, *c, *ref, sim);
-    steps += tr.steps;
+  try {  // each run resets the controller: a plugin's reset may throw on any of them
+    for (auto _ : state) {
+      const Trace tr = simulate(*plant, *c, *ref, sim);
+      if (tr.diverged) {
+        state.SkipWithError(diverged(tr).c_str());
+        break;
+      }
+      steps += tr.steps;
+    }
+  } catch (...) {
+    state.SkipWithError(("closed loop: " + current_exception_text()).c_str());
   }
   state.SetItemsProcessed(steps);
 }
