@@ -68,6 +68,10 @@ void run_case_regions(const Suite& s, const Case& c, std::size_t index, const Re
   const auto& plant = parts.plant;
   const auto& controller = parts.controller;
   const auto& reference = parts.reference;
+  // A warm-up run, not counted: what a process does once (a symbol bound on its first call, the
+  // allocator's first growth) would otherwise fall into the N-step region of the first case to
+  // need it, and make that case's count depend on the cases before it.
+  (void)simulate(*plant, *controller, *reference, region_config(s, c, 2 * steps));
   for (const long long n : {steps, 2 * steps}) {
     const SimConfig sim = region_config(s, c, n);
     counted(label(index, "loop", n), [&] { (void)simulate(*plant, *controller, *reference, sim); });

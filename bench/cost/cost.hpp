@@ -5,7 +5,8 @@
 /// measured region counts (client requests of valgrind/callgrind.h: collection is toggled on
 /// around it and the counts are dumped after it). Each region runs twice, for `steps` and for
 /// 2·`steps` steps; the difference over `steps` is a step's count, free of the region's fixed
-/// set-up (reset, the trace's allocation). The same binary on the same inputs gives the same
+/// set-up (reset, the trace's allocation); the loop runs once uncounted before, so a case counts
+/// the same whichever cases ran before it in the process. The same binary on the same inputs gives the same
 /// count on every run, whatever the machine's load: what CI can gate on. A count is blind to
 /// latency (dependent chains), cache misses and the cost of each instruction, so it does not
 /// replace the wall-time measurement.

@@ -56,6 +56,20 @@ TEST_F(CostCli, CountsRepeatExactlyAndTheLoopCostsMoreThanItsController) {
   EXPECT_GT(a.runs[1].timing->instructions_per_step, 2 * a.runs[0].timing->instructions_per_step);
 }
 
+// A case's counts are its own: the same alone as after other cases in one run. What the
+// process does once (a symbol bound on its first call) fell into the first case to need it.
+TEST_F(CostCli, ACaseCountsTheSameAloneAndAfterOtherCases) {
+  const auto alone = cost("pid --steps 2000", "alone.json");
+  const auto after = cost("tsm_smdo adrc pid --steps 2000", "after.json");
+  ASSERT_EQ(alone.runs.size(), 1u);
+  ASSERT_EQ(after.runs.size(), 3u);
+  const auto& a = *alone.runs[0].timing;
+  const auto& b = *after.runs[2].timing;
+  EXPECT_EQ(after.runs[2].controller, "pid");
+  EXPECT_EQ(a.instructions_per_step, b.instructions_per_step);
+  EXPECT_EQ(a.loop_instructions_per_step, b.loop_instructions_per_step);
+}
+
 TEST_F(CostCli, ACountIsTheStepsNotTheRegionsSetUp) {
   // Without the difference of two region lengths, reset() and the replay loop's set-up spread
   // over 1000 steps would differ from the same spread over 8000. PID's step() does the same
