@@ -33,13 +33,19 @@ SuiteAsRun suite_as_run(const report::Report& r, const Registries& reg) {
   return s;
 }
 
-// Figure 1 for every plant of the suite: 0 → 10 V → 0 at 1 Hz, the loop of the 40th period.
+// Figure 1 for every plant of the suite: 0 → 10 V → 0 at 1 Hz, the loop of the 40th period. A
+// plant whose open loop diverges under that drive (a test plant without a stroke) has no loop
+// to draw: it gets no figure, and its runs' sections are drawn as for any other.
 std::vector<std::pair<std::string, report::PlotTrace>> hysteresis_loops(const SuiteAsRun& s, const Registries& reg) {
   std::vector<std::pair<std::string, report::PlotTrace>> loops;
   for (const ComponentSpec& p : s.suite.plants) {
     auto plant = reg.plants.create(p.name, effective_params(p, s.full));
-    const HysteresisLoop loop = measure_hysteresis_loop(*plant, 10.0, 1.0, 1e-5, 10);
-    loops.emplace_back(p.display(), report::plot_rows(loop.trace, 1, loop.last_period_begin));
+    try {
+      const HysteresisLoop loop = measure_hysteresis_loop(*plant, 10.0, 1.0, 1e-5, 10);
+      loops.emplace_back(p.display(), report::plot_rows(loop.trace, 1, loop.last_period_begin));
+    } catch (const ConfigError&) {  // measure_hysteresis_loop's "the open loop diverged"
+      continue;
+    }
   }
   return loops;
 }
