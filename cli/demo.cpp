@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/number_checks.hpp"
 #include "cli/subcommand.hpp"
 #include "core/atomic_file.hpp"
 #include "sim/hysteresis_loop.hpp"
@@ -24,7 +25,8 @@ int run_demo(const Registries& reg, const DemoArgs& args) {
   auto plant = reg.plants.create(args.plant, nullptr);
   std::cerr << "demo: open-loop 1 Hz input 0.." << args.amplitude_v << " V into " << args.plant
             << " at dt = " << args.dt_s << " s (integrator " << plant->plant().integrator() << ")\n";
-  const int decimation = std::max(1, static_cast<int>(1e-4 / args.dt_s));
+  // A row every 0.1 ms; clamped in double first: a tiny --dt's quotient does not fit an int.
+  const int decimation = static_cast<int>(std::clamp(1e-4 / args.dt_s, 1.0, 1e9));
   const HysteresisLoop loop = measure_hysteresis_loop(*plant, args.amplitude_v, 1.0, args.dt_s, decimation);
 
   if (args.csv == "-") {
@@ -52,8 +54,10 @@ void add_demo(CLI::App& sub, CliState& state) {
   auto args = std::make_shared<DemoArgs>();
   sub.add_option("--plant", args->plant, "plant (see `ctrlbench list plants`)")->capture_default_str();
   sub.add_option("--amplitude-v", args->amplitude_v, "peak input voltage U of u = U/2 (1 - cos 2 pi t)")
+      ->check(positive_finite())
       ->capture_default_str();
   sub.add_option("--dt", args->dt_s, "simulation period, s (the plant is exact at any period)")
+      ->check(positive_finite())
       ->capture_default_str();
   sub.add_option("--csv", args->csv,
                  "where to write the last period's loop as CSV (u_v is the input, y_m the output); - for stdout")

@@ -11,6 +11,7 @@
 #include "bench/runner.hpp"
 #include "bench/shard/shard.hpp"
 #include "cli/inputs.hpp"
+#include "cli/number_checks.hpp"
 #include "cli/subcommand.hpp"
 #include "core/run_guard.hpp"
 #include "reports/page/html_job.hpp"
@@ -100,7 +101,7 @@ void add_run(CLI::App& sub, CliState& state) {
                "gives its case status crashed or timeout, and the suite goes on");
   sub.add_option("--case-timeout", args->options.case_timeout_s,
                  "with --isolate: seconds a case may take before it is killed (status timeout)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_finite())
       ->capture_default_str();
   sub.add_option("--shard", args->shard, "run shard I/N only (0 <= I < N): a deterministic part of the work items "
                                          "(cases x Monte Carlo samples), balanced by steps; merge the N shard "
