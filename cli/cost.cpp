@@ -11,6 +11,8 @@
 #include "bench/cost/cost.hpp"
 #include "cli/inputs.hpp"
 #include "cli/subcommand.hpp"
+#include "core/atomic_file.hpp"
+#include "core/same_file.hpp"
 
 namespace ctrlbench::cli {
 namespace {
@@ -62,6 +64,10 @@ std::vector<std::string> own_command_line() {
 int run_cost(const Registries& reg, const CostArgs& args) {
   const Suite suite = cost_suite(args.names, reg);
   const std::vector<Case> cases = expand_cases(suite, args.filter);
+  if (!args.out.empty()) {  // before hours under callgrind
+    check_result_file(args.out, "-o");
+    refuse_replacing_input(args.out, "-o", suite.source, "the suite file");
+  }
   if (running_under_valgrind()) {  // the worker: count, dump, and leave the rest to the parent
     run_cost_regions(suite, cases, reg, args.steps);
     return 0;

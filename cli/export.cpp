@@ -7,6 +7,7 @@
 #include "cli/inputs.hpp"
 #include "cli/subcommand.hpp"
 #include "core/atomic_file.hpp"
+#include "core/same_file.hpp"
 #include "reports/export_csv.hpp"
 
 namespace ctrlbench::cli {
@@ -22,6 +23,10 @@ void add_export(CLI::App& sub, CliState& state) {
   sub.add_option("--format", args->format, "output format")->check(CLI::IsMember({"csv"}))->capture_default_str();
   sub.add_option("-o,--output", args->out, "file, written atomically (default: standard output)");
   on_parsed(sub, state, [args](const Registries&) {
+    if (!args->out.empty()) {
+      check_result_file(args->out, "-o");
+      refuse_replacing_input(args->out, "-o", args->in, "the report");
+    }
     const report::Report r = read_report_or_fail(args->in);
     std::ostringstream csv;
     report::write_csv(csv, r);

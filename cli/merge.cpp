@@ -4,6 +4,7 @@
 
 #include "bench/shard/merge.hpp"
 #include "cli/subcommand.hpp"
+#include "core/same_file.hpp"
 
 namespace ctrlbench::cli {
 
@@ -16,6 +17,7 @@ void add_merge(CLI::App& sub, CliState& state) {
   sub.add_option("shards", args->shards, "the N shard reports, in any order")->required();
   sub.add_option("-o,--output", args->out, "merged report, written atomically")->required();
   on_parsed(sub, state, [args](const Registries&) {
+    for (const auto& shard : args->shards) refuse_replacing_input(args->out, "-o", shard, "the shard report");
     report::merge_shard_files(args->shards, args->out, std::cout);
     return 0;
   });

@@ -12,6 +12,7 @@
 #include "cli/subcommand.hpp"
 #include "core/atomic_file.hpp"
 #include "core/json_file.hpp"
+#include "core/same_file.hpp"
 #include "tune/tune_suite.hpp"
 
 namespace ctrlbench::cli {
@@ -121,6 +122,8 @@ int tune_command(const Registries& reg, TuneArgs args) {
     args.options.tuning = read_input(args.tuning, [&] { return read_json_file(args.tuning, kConfigJsonLimits); });
   }
   check_result_file(args.out, "-o");
+  refuse_replacing_input(args.out, "-o", suite.source, "the suite file");
+  refuse_replacing_input(args.out, "-o", args.tuning, "the tuning file");
   TuneProgress progress(isatty(STDERR_FILENO) != 0);
   const tune::TuneResult r = tune::tune_suite(suite, reg, args.options, progress);
   nlohmann::json out = r.suite;

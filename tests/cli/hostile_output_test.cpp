@@ -1,0 +1,72 @@
+// Where the ctrlbench command writes, against an adversary or an accident: no output replaces
+// one of the command's own inputs (by whatever path), and a write that fails is an error.
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "hostile_fixture.hpp"
+
+namespace ctrlbench::testing {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream is(p);
+  return std::string((std::istreambuf_iterator<char>(is)), {});
+}
+
+// A suite with a tuning block: two evaluations of one case, seconds.
+std::string tunable_suite() {
+  return R"({"name": "pd", "controllers": [{"name": "pid", "label": "pd", "params": {"kp": 1, "ki": 0, "kd": 0.01},
+      "tune": {"kp": {"min": 0.01, "max": 100, "scale": "log"}}}],
+    "plants": [{"name": "linear2", "params": {"a1": 1, "a0": 1, "b": 100}}],
+    "references": [{"name": "step", "params": {"amplitude_m": 1e-3, "duration_s": 0.05}}],
+    "sim": {"dt_s": 1e-3, "seeds": [7]},
+    "tuning": {"cost": {"ise": {"weight": 1, "scale": 1e-9}}, "budget": 2,
+               "train": {"seeds": [0]}, "holdout": {"seeds": [7]}}})";
+}
+
+// export, merge, reproduce, tune and cost -o naming their own input, by its name, through
+// another path and through a hard link: exit 2 naming both, the input as it was.
+TEST_F(Hostile, NoSubcommandWritesOverItsOwnInput) {
+  write("q.json", quick_suite());
+  ASSERT_EQ(in_dir("run q.json --no-timing -o report.json").code, 0);
+  ASSERT_EQ(in_dir("run q.json --no-timing --shard 0/1 -o shard.json").code, 0);
+  write("tune.json", tunable_suite());
+  fs::create_directories(dir_ / "sub");
+  struct Case {
+    std::string command;  // INPUT stands for the way the input is named as the output
+    std::string input;
+    std::string what;
+  };
+  const std::vector<Case> cases = {
+      {"export report.json -o INPUT", "report.json", "the report"},
+      {"merge shard.json -o INPUT", "shard.json", "the shard report"},
+      {"reproduce report.json -o INPUT", "report.json", "the report"},
+      {"tune tune.json -o INPUT", "tune.json", "the suite file"},
+      {"tune tune.json --tuning q.json -o INPUT", "q.json", "the tuning file"},
+      {"cost q.json -o INPUT", "q.json", "the suite file"},
+  };
+  for (const Case& c : cases) {
+    const std::string before = read_all(dir_ / c.input);
+    fs::remove(dir_ / "hard.json");
+    fs::create_hard_link(dir_ / c.input, dir_ / "hard.json");
+    for (const std::string& as : {c.input, "sub/../" + c.input, std::string("hard.json")}) {
+      std::string command = c.command;
+      command.replace(command.find("INPUT"), 5, as);
+      const CommandResult r = in_dir(command);
+      EXPECT_EQ(r.code, 2) << command << "\n" << r.output;
+      EXPECT_THAT(r.output, HasSubstr("-o " + as + ": is " + c.what)) << command;
+      EXPECT_EQ(read_all(dir_ / c.input), before) << command;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ctrlbench::testing
