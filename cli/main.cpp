@@ -1,5 +1,5 @@
 // The ctrlbench command line: the subcommands of cli/subcommands.cpp, exit 2 for bad
-// input, 3 for an internal error.
+// input, 3 for an internal error, 4 for an output that could not be written.
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -7,10 +7,12 @@
 #include <CLI/CLI.hpp>
 
 #include "bench/builtins.hpp"
+#include "cli/standard_output.hpp"
 #include "cli/subcommand.hpp"
 #include "core/build_info.hpp"
 #include "core/config_error.hpp"
 #include "core/interrupts.hpp"
+#include "core/output_error.hpp"
 #include "plugins/loader.hpp"
 
 namespace {
@@ -27,6 +29,33 @@ Registries load_registries(const std::vector<std::string>& plugins) {
   return reg;
 }
 
+// The chosen subcommand's action: its exit code, or the one of what it threw, with the message.
+int run_action(const cli::CliState& state) {
+  try {
+    return state.action(load_registries(state.plugins));
+  } catch (const ConfigError& e) {
+    std::cerr << "ctrlbench: " << e.what() << "\n";
+    return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "ctrlbench: " << e.what() << "\n";
+    return 4;
+  } catch (const std::exception& e) {
+    std::cerr << "ctrlbench: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}
+
+// `code`, unless what was written to the standard output was lost: then 4.
+int after_flushing_standard_output(int code) {
+  try {
+    cli::flush_standard_output();
+  } catch (const OutputError& e) {
+    std::cerr << "ctrlbench: " << e.what() << "\n";
+    return 4;
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,17 +69,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return after_flushing_standard_output(app.exit(e) == 0 ? 0 : 2);  // --help and --version write there too
   }
   handle_interrupts();
-
-  try {
-    return state.action(load_registries(state.plugins));
-  } catch (const ConfigError& e) {
-    std::cerr << "ctrlbench: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "ctrlbench: internal error: " << e.what() << "\n";
-    return 3;
-  }
+  return after_flushing_standard_output(run_action(state));
 }

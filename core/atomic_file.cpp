@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "core/config_error.hpp"
+#include "core/output_error.hpp"
 #include "core/scratch.hpp"
 
 namespace ctrlbench {
@@ -76,7 +77,7 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
   hidden += path.filename().string();
   std::string name = (dir / (hidden + ".XXXXXX")).string();
   const int fd = ::mkstemp(name.data());  // O_CREAT | O_EXCL, 0600: nothing pre-planted is opened
-  if (fd < 0) throw std::runtime_error("cannot create a temporary beside " + path.string() + ": " + errno_text());
+  if (fd < 0) throw OutputError("cannot create a temporary beside " + path.string() + ": " + errno_text());
   ScratchPath tmp(name);  // removed on every error path, and by an interrupt
   const char* data = text.data();
   std::size_t left = text.size();
@@ -86,7 +87,7 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
     if (k < 0) {
       const std::string why = errno_text();
       ::close(fd);
-      throw std::runtime_error("cannot write " + path.string() + ": " + why);
+      throw OutputError("cannot write " + path.string() + ": " + why);
     }
     data += k;
     left -= static_cast<std::size_t>(k);
@@ -94,10 +95,10 @@ void write_file_atomically(const fs::path& path, const std::string& text) {
   if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
     const std::string why = errno_text();
     ::close(fd);
-    throw std::runtime_error("cannot write " + path.string() + ": " + why);
+    throw OutputError("cannot write " + path.string() + ": " + why);
   }
-  if (::close(fd) != 0) throw std::runtime_error("cannot write " + path.string() + ": " + errno_text());
-  if (::rename(name.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot replace " + path.string() + ": " + errno_text());
+  if (::close(fd) != 0) throw OutputError("cannot write " + path.string() + ": " + errno_text());
+  if (::rename(name.c_str(), path.c_str()) != 0) throw OutputError("cannot replace " + path.string() + ": " + errno_text());
   tmp.release();
 }
 

@@ -22,8 +22,8 @@ void check_result_file(const std::filesystem::path& path, const std::string& opt
 void check_result_directory(const std::filesystem::path& dir, const std::string& option);
 
 /// Writes `text` to `path` atomically as above. Throws ConfigError for a target that is not
-/// a regular file, std::runtime_error with the errno text for a failed write; the temporary
-/// is removed on every error path.
+/// a regular file, OutputError (core/output_error.hpp) with the errno text for a failed
+/// write; the temporary is removed on every error path.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace ctrlbench

@@ -68,5 +68,42 @@ TEST_F(Hostile, NoSubcommandWritesOverItsOwnInput) {
   }
 }
 
+// What every subcommand prints, when the standard output is full (/dev/full) or closed: exit 4
+// naming the standard output, never exit 0 with the table, the CSV or the verdict lost.
+TEST_F(Hostile, AStandardOutputThatCannotBeWrittenIsExit4) {
+  write("q.json", quick_suite());
+  ASSERT_EQ(in_dir("run q.json --no-timing -o report.json").code, 0);
+  for (const char* command : {"export report.json", "demo --dt 1e-5 --csv -", "compare report.json report.json",
+                              "compare report.json report.json --format json", "list", "list --params pid", "--help",
+                              "run q.json --no-timing -o r2.json", "run q.json --list-shards 2"}) {
+    for (const char* redirect : {" > /dev/full", " >&-"}) {
+      // In a subshell: run_command sends its stderr, not the redirected stdout, to the test.
+      const CommandResult r =
+          run_command("cd '" + dir_.string() + "' && (" + CTRLBENCH_EXE + " " + command + redirect + ")");
+      EXPECT_EQ(r.code, 4) << command << redirect << "\n" << r.output;
+      EXPECT_THAT(r.output, HasSubstr("ctrlbench: cannot write the standard output")) << command << redirect;
+    }
+  }
+}
+
+// A file that cannot be written (here: a file size limit of 0, as a full disk): exit 4 with
+// the file and the errno text, and no half file, for each subcommand that writes one.
+TEST_F(Hostile, AFileThatCannotBeWrittenIsExit4AndLeavesNothing) {
+  write("q.json", quick_suite());
+  ASSERT_EQ(in_dir("run q.json --no-timing -o report.json").code, 0);
+  ASSERT_EQ(in_dir("run q.json --no-timing --shard 0/1 -o shard.json").code, 0);
+  for (const char* command : {"export report.json -o out.csv", "demo --dt 1e-5 --csv out.csv",
+                              "run q.json --no-timing -o out.json", "merge shard.json -o out.json"}) {
+    const CommandResult r = run_command("cd '" + dir_.string() + "' && sh -c \"trap '' XFSZ; ulimit -f 0; exec " +
+                                        CTRLBENCH_EXE + " " + command + "\"");
+    EXPECT_EQ(r.code, 4) << command << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr(": File too large")) << command;
+    for (const auto& e : fs::directory_iterator(dir_)) {
+      EXPECT_EQ(e.path().filename().string().rfind("out", 0), std::string::npos) << command << ": " << e.path();
+      EXPECT_EQ(e.path().filename().string().rfind(".out", 0), std::string::npos) << command << ": " << e.path();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ctrlbench::testing
