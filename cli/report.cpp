@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "cli/inputs.hpp"
+#include "cli/preflight_options.hpp"
 #include "cli/subcommand.hpp"
 #include "reports/page/html_job.hpp"
 #include "reports/page/html_report.hpp"
@@ -16,16 +17,20 @@ void add_report(CLI::App& sub, CliState& state) {
   struct PageArgs {
     std::string in;
     std::string out;
+    PreflightArgs preflight;
   };
   auto args = std::make_shared<PageArgs>();
   sub.add_option("report", args->in, "a report of `ctrlbench run`")->required();
   sub.add_option("--out", args->out, "directory for index.html and its figures")->required();
+  add_preflight_options(sub, args->preflight);
   add_plugin_option(sub, state);
   on_parsed(sub, state, [args](const Registries& reg) {
     const report::Report r = read_report_or_fail(args->in);
     report::check_page_directory(args->out, "--out");  // as run checks --html: before anything is simulated
     Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
     try {
+      // The report's suite is simulated again: as bounded as the suite of a run.
+      check_preflight(estimate_page(r, reg), args->preflight, {});
       render_html(r, reg, args->out, progress);
     } catch (const ConfigError& e) {  // the report's suite cannot be run again
       throw ConfigError(args->in + ": " + e.what());

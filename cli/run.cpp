@@ -12,6 +12,7 @@
 #include "bench/shard/shard.hpp"
 #include "cli/inputs.hpp"
 #include "cli/number_checks.hpp"
+#include "cli/preflight_options.hpp"
 #include "cli/subcommand.hpp"
 #include "core/run_guard.hpp"
 #include "reports/page/html_job.hpp"
@@ -30,8 +31,7 @@ struct RunArgs {
   std::string html;
   std::string shard;
   std::size_t list_shards = 0;
-  long long max_steps = RunLimits{}.max_steps;
-  bool force = false;
+  PreflightArgs preflight;
 };
 
 int run_command(const Registries& reg, RunArgs args) {
@@ -58,8 +58,7 @@ int run_command(const Registries& reg, RunArgs args) {
       suite, args.shard.empty() ? expand_cases(suite, args.options.filter)
                                 : select_shard(suite, reg, args.options, parse_shard_spec(args.shard)).cases,
       reg, args.options);
-  write_estimate(std::cerr, estimate);
-  if (!args.force) check_estimate(estimate, machine_limits(args.max_steps, args.options.traces_dir));
+  check_preflight(estimate, args.preflight, args.options.traces_dir);
   const RunGuard guard(
       "ctrlbench: exit() was called during the run (by a plugin?); no report was written." +
           std::string(args.options.isolate ? "" : " Rerun with --isolate: each case then runs in its own process, "
@@ -108,12 +107,7 @@ void add_run(CLI::App& sub, CliState& state) {
                                          "reports with `ctrlbench merge`");
   sub.add_option("--list-shards", args->list_shards, "print the items and steps of each of N shards, and run nothing")
       ->check(CLI::Range(std::size_t{1}, kMaxShards));
-  sub.add_option("--max-steps", args->max_steps, "refuse a run of more control periods than this, all cases "
-                                                 "together, unless --force")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub.add_flag("--force", args->force, "run even past --max-steps, this machine's memory or the free disk "
-                                       "space for traces (the estimate printed before every run)");
+  add_preflight_options(sub, args->preflight);
   add_plugin_option(sub, state);
   on_parsed(sub, state, [args](const Registries& reg) { return run_command(reg, *args); });
 }

@@ -50,11 +50,10 @@ std::vector<std::pair<std::string, report::PlotTrace>> hysteresis_loops(const Su
   return loops;
 }
 
-// The traces of `runs` (one reference's), simulated again: the cases of `cases` with their
-// ids, of a Monte Carlo case sample 0 only, without timing, handed over in memory.
-report::PlotTraces simulate_traces(const SuiteAsRun& s, const std::vector<Case>& cases,
-                                   const std::vector<const report::Run*>& runs, const Registries& reg,
-                                   Progress& progress) {
+// The cases of `cases` that have the id of one of `runs`, of a Monte Carlo case sample 0 only
+// (the sample whose trace a run keeps).
+std::vector<Case> cases_of_runs(const SuiteAsRun& s, const std::vector<Case>& cases,
+                                const std::vector<const report::Run*>& runs) {
   std::set<std::string> ids;
   for (const report::Run* run : runs) ids.insert(run->id);
   std::vector<Case> chosen;
@@ -63,14 +62,27 @@ report::PlotTraces simulate_traces(const SuiteAsRun& s, const std::vector<Case>&
     chosen.push_back(c);
     if (s.suite.uncertainty) chosen.back().samples = {0};
   }
-  if (chosen.empty()) return {};
-  report::PageTraceSink sink;
+  return chosen;
+}
+
+// How the page simulates its traces again: without timing, handed over in memory to `sink`.
+RunOptions page_options(const SuiteAsRun& s, report::PageTraceSink& sink) {
   RunOptions opt;
   opt.timing = false;
   opt.full = s.full;
   opt.filter = s.filter;
   opt.trace_sink = &sink;
-  run_cases(s.suite, chosen, reg, opt, progress);
+  return opt;
+}
+
+// The traces of `runs` (one reference's), simulated again.
+report::PlotTraces simulate_traces(const SuiteAsRun& s, const std::vector<Case>& cases,
+                                   const std::vector<const report::Run*>& runs, const Registries& reg,
+                                   Progress& progress) {
+  const std::vector<Case> chosen = cases_of_runs(s, cases, runs);
+  if (chosen.empty()) return {};
+  report::PageTraceSink sink;
+  run_cases(s.suite, chosen, reg, page_options(s, sink), progress);
   return sink.release();
 }
 
@@ -89,6 +101,15 @@ void render_html(const report::Report& r, const Registries& reg, const std::file
   };
   in.hysteresis = hysteresis_loops(s, reg);
   report::write_html_report(r, in, out_dir);
+}
+
+RunEstimate estimate_page(const report::Report& r, const Registries& reg) {
+  const SuiteAsRun s = suite_as_run(r, reg);
+  std::vector<const report::Run*> runs;
+  for (const report::Run& run : r.runs) runs.push_back(&run);
+  report::PageTraceSink sink;
+  // An upper estimate: every reference's traces as if all were kept at once.
+  return estimate_run(s.suite, cases_of_runs(s, expand_cases(s.suite, s.filter), runs), reg, page_options(s, sink));
 }
 
 void render_html(const report::Report& r, const Registries& reg, const std::filesystem::path& out_dir,

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "bench/progress.hpp"
+#include "bench/run_estimate.hpp"
 #include "bench/suite.hpp"
 #include "reports/page/page_traces.hpp"
 #include "results/report.hpp"
@@ -25,5 +26,9 @@ void render_html(const report::Report& r, const Registries& registries, const st
 /// run keeps). Results are deterministic, so the traces are the run's.
 void render_html(const report::Report& r, const Registries& registries, const std::filesystem::path& out_dir,
                  Progress& progress);
+
+/// What that render_html will simulate, estimated as a run is (bench/run_estimate.hpp): a
+/// report's suite is as untrusted as a suite file, so `report` applies `run`'s limits to it.
+RunEstimate estimate_page(const report::Report& r, const Registries& registries);
 
 }  // namespace ctrlbench
