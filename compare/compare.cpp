@@ -434,8 +434,9 @@ Policy Policy::parse(const nlohmann::json& j, const std::string& source) {
     }
     p.rules.push_back(out);
   }
-  const auto replace = j.value("replace_defaults", false);
-  if (!replace) {
+  const auto replace = j.find("replace_defaults");
+  if (replace != j.end() && !replace->is_boolean()) fail("replace_defaults: expected true or false, got " + replace->dump());
+  if (replace == j.end() || !replace->get<bool>()) {
     for (auto& r : builtin().rules) p.rules.push_back(r);
   }
   return p;

@@ -20,19 +20,17 @@ nlohmann::json numbers(const std::vector<double>& v) {
   return a;
 }
 
-std::vector<double> numbers(const nlohmann::json& a, std::size_t count, const std::string& key) {
-  if (!a.is_array() || a.size() != count) {
-    throw std::runtime_error("samples." + key + ": expected a list of " + std::to_string(count) + " numbers");
-  }
+std::vector<double> numbers(const JsonField& a, std::size_t count) {
+  if (!a.json().is_array() || a.size() != count) a.fail("expected a list of " + std::to_string(count) + " numbers");
   std::vector<double> v;
   v.reserve(count);
-  for (const auto& x : a) v.push_back(number(x));
+  for (std::size_t i = 0; i < count; ++i) v.push_back(number(a[i]));
   return v;
 }
 
 nlohmann::json interval(const stats::Interval& i) { return nlohmann::json::array({number(i.lo), number(i.hi)}); }
-stats::Interval interval(const nlohmann::json& j) {
-  if (!j.is_array() || j.size() != 2) throw std::runtime_error("expected [lo, hi]");
+stats::Interval interval(const JsonField& j) {
+  if (!j.json().is_array() || j.size() != 2) j.fail("expected [lo, hi]");
   return {number(j[0]), number(j[1])};
 }
 
@@ -166,23 +164,23 @@ nlohmann::json to_json(const SampleSet& s) {
           {"aggregates", aggregates}};
 }
 
-SampleSet samples_from_json(const nlohmann::json& j) {
+SampleSet samples_from_json(const JsonField& j) {
   SampleSet s;
   s.seed = j.at("seed").get<std::uint64_t>();
   const auto count = j.at("count").get<std::size_t>();
   if (count > kMaxSamplesPerRun) {
-    throw std::runtime_error("samples.count: " + std::to_string(count) + ", more than the " +
-                             std::to_string(kMaxSamplesPerRun) + " a run may have");
+    j.at("count").fail(std::to_string(count) + ", more than the " + std::to_string(kMaxSamplesPerRun) + " a run may have");
   }
-  s.status = j.at("status").get<std::vector<std::string>>();
-  if (s.status.size() != count) throw std::runtime_error("samples.status: expected " + std::to_string(count) + " statuses");
-  for (const auto& [k, v] : j.at("drawn").items()) s.drawn[k] = numbers(v, count, "drawn." + k);
-  for (const auto& [k, v] : j.at("metrics").items()) s.metrics[k] = numbers(v, count, "metrics." + k);
+  const JsonField status = j.at("status");
+  if (status.size() != count) status.fail("expected " + std::to_string(count) + " statuses");
+  s.status = status.get<std::vector<std::string>>();
+  j.at("drawn").for_each_member([&](const std::string& k, const JsonField& v) { s.drawn[k] = numbers(v, count); });
+  j.at("metrics").for_each_member([&](const std::string& k, const JsonField& v) { s.metrics[k] = numbers(v, count); });
   s.failure_rate = number(j.at("failure_rate"));
-  for (const auto& [k, a] : j.at("aggregates").items()) {
+  j.at("aggregates").for_each_member([&s, count](const std::string& k, const JsonField& a) {
     stats::Summary sum;
     sum.n = a.at("n").get<std::size_t>();
-    sum.n_samples = a.contains("n_samples") ? a.at("n_samples").get<std::size_t>() : count;  // before: not written
+    sum.n_samples = a.get_or("n_samples", count);  // reports before it have not written it
     sum.mean = number(a.at("mean"));
     sum.median = number(a.at("median"));
     sum.p5 = number(a.at("p5"));
@@ -191,7 +189,7 @@ SampleSet samples_from_json(const nlohmann::json& j) {
     sum.mean_ci = interval(a.at("mean_ci95"));
     sum.median_ci = interval(a.at("median_ci95"));
     s.aggregates[k] = sum;
-  }
+  });
   return s;
 }
 
@@ -213,11 +211,11 @@ nlohmann::json to_json(const PairVerdict& p) {
   return {{"a", p.a}, {"b", p.b}, {"metrics", metrics}};
 }
 
-PairVerdict pair_from_json(const nlohmann::json& j) {
+PairVerdict pair_from_json(const JsonField& j) {
   PairVerdict p;
   p.a = j.at("a").get<std::string>();
   p.b = j.at("b").get<std::string>();
-  for (const auto& [k, m] : j.at("metrics").items()) {
+  j.at("metrics").for_each_member([&p](const std::string& k, const JsonField& m) {
     stats::Paired v;
     v.n = m.at("n").get<std::size_t>();
     v.mean_diff = number(m.at("mean_diff"));
@@ -226,16 +224,14 @@ PairVerdict pair_from_json(const nlohmann::json& j) {
     v.b_wins = m.at("b_wins").get<std::size_t>();
     v.ties = m.at("ties").get<std::size_t>();
     // Reports before missing values were counted have neither: every pair was a defined one.
-    v.n_pairs = m.contains("n_pairs") ? m.at("n_pairs").get<std::size_t>() : v.n;
-    v.decided_by_missing = m.contains("decided_by_missing") ? m.at("decided_by_missing").get<std::size_t>() : 0;
-    if (v.a_wins + v.b_wins + v.ties != v.n_pairs) {
-      throw std::runtime_error("pairs: " + k + ": wins and ties do not add up to n_pairs");
-    }
+    v.n_pairs = m.get_or("n_pairs", v.n);
+    v.decided_by_missing = m.get_or("decided_by_missing", std::size_t{0});
+    if (v.a_wins + v.b_wins + v.ties != v.n_pairs) m.fail("wins and ties do not add up to n_pairs");
     if (v.decided_by_missing > v.n_pairs || v.n_pairs - v.decided_by_missing != v.n) {
-      throw std::runtime_error("pairs: " + k + ": n_pairs is not n plus decided_by_missing");
+      m.fail("n_pairs is not n plus decided_by_missing");
     }
     p.metrics[k] = v;
-  }
+  });
   return p;
 }
 

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_field.hpp"
 #include "core/stats/statistics.hpp"
 
 namespace ctrlbench::report {
@@ -62,8 +63,8 @@ void summarize_samples(Report& r);
 nlohmann::json to_json(const SampleSet& s);
 /// Throws std::runtime_error naming the key for arrays whose length is not the sample count,
 /// and for a count beyond kMaxSamplesPerRun.
-SampleSet samples_from_json(const nlohmann::json& j);
+SampleSet samples_from_json(const JsonField& j);
 nlohmann::json to_json(const PairVerdict& p);
-PairVerdict pair_from_json(const nlohmann::json& j);
+PairVerdict pair_from_json(const JsonField& j);
 
 }  // namespace ctrlbench::report

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "core/atomic_file.hpp"
+#include "core/json_field.hpp"
 #include "core/json_file.hpp"
 #include "core/text_checks.hpp"
 #include "results/json_number.hpp"
@@ -30,18 +31,34 @@ nlohmann::json histogram_json(const StepHistogram& h) {
           {"counts", h.counts()}};
 }
 
-StepHistogram histogram_from_json(const nlohmann::json& j) {
+StepHistogram histogram_from_json(const JsonField& j) {
   if (j.at("first_edge_ns").get<double>() != StepHistogram::kFirstEdgeNs ||
       j.at("bins_per_decade").get<int>() != StepHistogram::kBinsPerDecade) {
-    throw std::runtime_error("timing.histogram: bins other than 10 a decade from 1 ns");
+    j.fail("bins other than 10 a decade from 1 ns");
   }
-  const nlohmann::json& counts = j.at("counts");
-  if (!counts.is_array() || counts.size() != StepHistogram::kBins) {
-    throw std::runtime_error("timing.histogram.counts: expected " + std::to_string(StepHistogram::kBins) + " counts");
-  }
+  const JsonField counts = j.at("counts");
+  if (counts.size() != StepHistogram::kBins) counts.fail("expected " + std::to_string(StepHistogram::kBins) + " counts");
   StepHistogram h;
   for (std::size_t i = 0; i < StepHistogram::kBins; ++i) h.counts()[i] = counts[i].get<std::uint64_t>();
   return h;
+}
+
+// The context's members that compare, merge and the page read, of the kind they read.
+void check_context(const JsonField& context) {
+  for (const char* key : {"date", "host", "cpu", "compiler", "flags", "build_type", "ctrlbench_version", "git_sha"}) {
+    if (context.has(key)) context.at(key).get<std::string>();
+  }
+  if (context.has("cores")) context.at("cores").get<long long>();
+  if (context.has("calibration_kernel_ns")) number(context.at("calibration_kernel_ns"));
+}
+
+// How the suite was run (suite.as_run), as merge and the page read it.
+void check_as_run(const JsonField& suite) {
+  if (!suite.has("as_run")) return;
+  const JsonField as_run = suite.at("as_run");
+  as_run.object();
+  if (as_run.has("full")) as_run.at("full").get<bool>();
+  if (as_run.has("filter")) as_run.at("filter").get<std::string>();
 }
 
 }  // namespace
@@ -58,7 +75,7 @@ nlohmann::json to_json(const Timing& t) {
           {"loop_instructions_per_step", t.loop_instructions_per_step}};
 }
 
-Timing timing_from_json(const nlohmann::json& j) {
+Timing timing_from_json(const JsonField& j) {
   Timing t;
   t.samples = j.at("samples").get<std::size_t>();
   t.min_ns = number(j.at("min_ns"));
@@ -72,22 +89,21 @@ Timing timing_from_json(const nlohmann::json& j) {
   t.budget_ns = number(j.at("budget_ns"));
   t.meets_budget = j.at("meets_budget").get<bool>();
   t.max_rate_hz = number(j.at("max_rate_hz"));
-  t.clock_overhead_ns = number(j.value("clock_overhead_ns", nlohmann::json(0.0)));
-  t.clock_resolution_ns = number(j.value("clock_resolution_ns", nlohmann::json(0.0)));
-  t.repetitions = j.value("repetitions", std::size_t{0});
-  t.p999_ns_worst_repetition = number(j.value("p999_ns_worst_repetition", nlohmann::json(0.0)));
-  t.sketch_ns = j.value("sketch_ns", std::vector<double>{});
+  t.clock_overhead_ns = j.has("clock_overhead_ns") ? number(j.at("clock_overhead_ns")) : 0.0;
+  t.clock_resolution_ns = j.has("clock_resolution_ns") ? number(j.at("clock_resolution_ns")) : 0.0;
+  t.repetitions = j.get_or("repetitions", std::size_t{0});
+  t.p999_ns_worst_repetition = j.has("p999_ns_worst_repetition") ? number(j.at("p999_ns_worst_repetition")) : 0.0;
+  t.sketch_ns = j.get_or("sketch_ns", std::vector<double>{});
   // compare judges these times: a negative or non-finite one is no measurement.
   for (std::size_t i = 0; i < t.sketch_ns.size(); ++i) {
     if (!(t.sketch_ns[i] >= 0) || !std::isfinite(t.sketch_ns[i])) {
-      throw std::runtime_error("timing.sketch_ns[" + std::to_string(i) + "]: " + nlohmann::json(t.sketch_ns[i]).dump() +
-                               "; a per-step time is a finite number of ns, at least 0");
+      j.at("sketch_ns")[i].fail(nlohmann::json(t.sketch_ns[i]).dump() + "; a per-step time is a finite number of ns, at least 0");
     }
   }
-  t.host = j.value("host", std::string());
-  if (j.contains("histogram") && !j.at("histogram").is_null()) t.histogram = histogram_from_json(j.at("histogram"));
-  t.instructions_per_step = j.value("instructions_per_step", 0.0);  // 0 in reports that predate it
-  t.loop_instructions_per_step = j.value("loop_instructions_per_step", 0.0);
+  t.host = j.get_or("host", std::string());
+  if (j.has("histogram") && !j.at("histogram").is_null()) t.histogram = histogram_from_json(j.at("histogram"));
+  t.instructions_per_step = j.get_or("instructions_per_step", 0.0);  // 0 in reports that predate it
+  t.loop_instructions_per_step = j.get_or("loop_instructions_per_step", 0.0);
   return t;
 }
 
@@ -122,34 +138,44 @@ nlohmann::json to_json(const Run& run) {
   return j;
 }
 
-Run run_from_json(const nlohmann::json& rj) {
+namespace {
+
+// A run's parameters as the page and the tables read them: an object of objects, by part.
+nlohmann::json params_from_json(const JsonField& params) {
+  params.for_each_member([](const std::string&, const JsonField& part) { part.object(); });
+  return params.json();
+}
+
+std::vector<FrequencyPoint> frequency_response_from_json(const JsonField& fr) {
+  const JsonField f = fr.at("f_hz"), gain = fr.at("gain"), phase = fr.at("phase_rad");
+  if (gain.size() != f.size() || phase.size() != f.size()) fr.fail("f_hz, gain and phase_rad are not lists of one length");
+  std::vector<FrequencyPoint> out;
+  for (std::size_t i = 0; i < f.size(); ++i) out.push_back({number(f[i]), number(gain[i]), number(phase[i])});
+  return out;
+}
+
+}  // namespace
+
+Run run_from_json(const JsonField& rj) {
   Run run;
   run.id = rj.at("id").get<std::string>();
   run.controller = rj.at("controller").get<std::string>();
   run.plant = rj.at("plant").get<std::string>();
   run.reference = rj.at("reference").get<std::string>();
-  run.params = rj.at("params");
+  run.params = params_from_json(rj.at("params"));
   run.seed = rj.at("seed").get<std::uint64_t>();
   run.dt_s = rj.at("dt_s").get<double>();
   run.status = rj.at("status").get<std::string>();
-  run.error = rj.value("error", std::string());
-  run.integrator = rj.value("integrator", std::string());
-  for (const auto& [k, v] : rj.at("metrics").items()) run.metrics[k] = number(v);
-  if (rj.contains("timing")) run.timing = timing_from_json(rj.at("timing"));
-  if (rj.contains("frequency_response")) {
-    const nlohmann::json& fr = rj.at("frequency_response");
-    const nlohmann::json &f = fr.at("f_hz"), &gain = fr.at("gain"), &phase = fr.at("phase_rad");
-    if (!f.is_array() || !gain.is_array() || !phase.is_array() || gain.size() != f.size() ||
-        phase.size() != f.size()) {
-      throw std::runtime_error("frequency_response: f_hz, gain and phase_rad are not lists of one length");
-    }
-    for (std::size_t i = 0; i < f.size(); ++i) run.frequency_response.push_back({number(f[i]), number(gain[i]), number(phase[i])});
-  }
+  run.error = rj.get_or("error", std::string());
+  run.integrator = rj.get_or("integrator", std::string());
+  rj.at("metrics").for_each_member([&run](const std::string& k, const JsonField& v) { run.metrics[k] = number(v); });
+  if (rj.has("timing")) run.timing = timing_from_json(rj.at("timing"));
+  if (rj.has("frequency_response")) run.frequency_response = frequency_response_from_json(rj.at("frequency_response"));
   run.steps = rj.at("sim").at("steps").get<long long>();
   run.wall_s = rj.at("sim").at("wall_s").get<double>();
-  run.diverged_at_s = rj.value("diverged_at_s", 0.0);
-  run.cause = rj.value("cause", std::string());
-  if (rj.contains("samples")) run.samples = samples_from_json(rj.at("samples"));
+  run.diverged_at_s = rj.get_or("diverged_at_s", 0.0);
+  run.cause = rj.get_or("cause", std::string());
+  if (rj.has("samples")) run.samples = samples_from_json(rj.at("samples"));
   return run;
 }
 
@@ -166,6 +192,25 @@ nlohmann::json to_json(const Report& r) {
   }
   return j;
 }
+
+namespace {
+
+// Every run's id printable and unique; every pair's runs in the report.
+void check_ids(const Report& r, const std::string& source) {
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    // An id is drawn, printed and made a file name: printable text only (core/text_checks.hpp).
+    check_text(r.runs[i].id, source + ": runs[" + std::to_string(i) + "].id", 4 * kMaxNameBytes + 32);
+    if (!ids.insert(r.runs[i].id).second) throw std::runtime_error(source + ": runs: two runs have the id " + r.runs[i].id);
+  }
+  for (std::size_t i = 0; i < r.pairs.size(); ++i) {
+    for (const std::string* id : {&r.pairs[i].a, &r.pairs[i].b}) {
+      if (!ids.count(*id)) throw std::runtime_error(source + ": pairs[" + std::to_string(i) + "]: no run " + *id);
+    }
+  }
+}
+
+}  // namespace
 
 Report from_json(const nlohmann::json& j, const std::string& source) {
   const bool ours = j.is_object() && j.contains("schema") && j.at("schema").is_string() && j.at("schema") == kSchema;
@@ -188,42 +233,27 @@ Report from_json(const nlohmann::json& j, const std::string& source) {
   for (const char* key : {"context", "suite"}) {  // read by compare, the page and reproduce
     if (!j.contains(key) || !j.at(key).is_object()) throw std::runtime_error(source + ": " + key + ": expected an object");
   }
-  try {
-    Report r;
+  Report r;
+  try {  // each member read names its path: "runs[3].timing.max_ns: expected a number, got ..."
+    const JsonField doc(j);
+    check_context(doc.at("context"));
+    check_as_run(doc.at("suite"));
     r.context = j.at("context");
     r.suite = j.at("suite");
-    std::set<std::string> ids;
-    for (const auto& rj : j.at("runs")) {
-      try {
-        r.runs.push_back(run_from_json(rj));
-      } catch (const std::runtime_error& e) {  // a value of the right type that is wrong
-        throw std::runtime_error(source + ": runs[" + std::to_string(r.runs.size()) + "]." + e.what());
-      }
-      // An id is drawn, printed and made a file name: printable text only (core/text_checks.hpp).
-      check_text(r.runs.back().id, source + ": runs[" + std::to_string(r.runs.size() - 1) + "].id", 4 * kMaxNameBytes + 32);
-      if (!ids.insert(r.runs.back().id).second) {
-        throw std::runtime_error(source + ": runs: two runs have the id " + r.runs.back().id);
-      }
-    }
+    const JsonField runs = doc.at("runs");
+    for (std::size_t i = 0; i < runs.size(); ++i) r.runs.push_back(run_from_json(runs[i]));
     r.shard = j.value("shard", nlohmann::json());
-    if (j.contains("pairs")) {
-      const nlohmann::json& pairs = j.at("pairs");
-      if (!pairs.is_array()) throw std::runtime_error(source + ": pairs: expected a list");
-      for (const auto& p : pairs) {
-        try {
-          r.pairs.push_back(pair_from_json(p));
-        } catch (const std::runtime_error& e) {
-          throw std::runtime_error(source + ": pairs[" + std::to_string(r.pairs.size()) + "]: " + e.what());
-        }
-        for (const std::string* id : {&r.pairs.back().a, &r.pairs.back().b}) {
-          if (!ids.count(*id)) throw std::runtime_error(source + ": pairs[" + std::to_string(r.pairs.size() - 1) + "]: no run " + *id);
-        }
-      }
+    if (doc.has("pairs")) {
+      const JsonField pairs = doc.at("pairs");
+      for (std::size_t i = 0; i < pairs.size(); ++i) r.pairs.push_back(pair_from_json(pairs[i]));
     }
-    return r;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const nlohmann::json::exception& e) {  // not expected: every read above is checked
     throw std::runtime_error(source + ": malformed report: " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(source + ": " + e.what());
   }
+  check_ids(r, source);
+  return r;
 }
 
 std::vector<std::string> id_parts(const std::string& id) {

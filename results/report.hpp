@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/frequency_point.hpp"
+#include "core/json_field.hpp"
 #include "metrics/metric_table.hpp"
 #include "results/monte_carlo.hpp"
 #include "sim/timing.hpp"
@@ -64,12 +65,15 @@ struct Report {
 nlohmann::json to_json(const Report& r);
 nlohmann::json to_json(const Run& run);
 nlohmann::json to_json(const Timing& t);
-Timing timing_from_json(const nlohmann::json& j);
-/// One run of a report's "runs"; throws nlohmann::json::exception for a missing key.
-Run run_from_json(const nlohmann::json& j);
-/// Throws std::runtime_error naming `source` for another schema, a schema_version that is not
-/// an integer of kKnownSchemaVersions, a missing key, `runs` that is not a list, or two runs
-/// with the same id.
+/// Throws std::runtime_error naming the member's path (core/json_field.hpp) for a member that
+/// is missing or of the wrong kind.
+Timing timing_from_json(const JsonField& j);
+/// One run of a report's "runs"; throws as timing_from_json.
+Run run_from_json(const JsonField& j);
+/// Throws std::runtime_error naming `source` and the member's path for another schema, a
+/// schema_version that is not an integer of kKnownSchemaVersions, a member that is missing or
+/// of the wrong kind (also the context's and suite.as_run's members that other commands read),
+/// `runs` that is not a list, or two runs with the same id.
 Report from_json(const nlohmann::json& j, const std::string& source);
 
 /// An id is controller/plant/reference[/seed] (labels carry no '/'): its parts.

@@ -20,6 +20,12 @@ struct Curves {
   double step_start = 0.0, settle_max = 0.0;  // the step's instant and its slowest settling, s
 };
 
+// A number of the run's reference parameters, 0 where it has none (or not a finite number).
+double reference_number(const Run& run, const char* key) {
+  const nlohmann::json& p = run.params.at("reference");
+  return p.contains(key) && p.at(key).is_number() && std::isfinite(p.at(key).get<double>()) ? p.at(key).get<double>() : 0.0;
+}
+
 Curves curves_of(const std::vector<const Run*>& runs, const PlotTraces& traces, const ColourOf& colour_of) {
   Curves c;
   for (const Run* run : runs) {
@@ -30,12 +36,12 @@ Curves curves_of(const std::vector<const Run*>& runs, const PlotTraces& traces, 
     c.curves.push_back({title, colour_of(id_parts(run->id)[0]), &trace->second});
     const bool reference = run->params.contains("reference");
     if (run->metrics.count("stair_settling_time_mean_s") > 0 && reference) {
-      c.dwell = run->params.at("reference").value("dwell_s", 0.0);
+      c.dwell = reference_number(*run, "dwell_s");
     }
     const auto settle = run->metrics.find("settling_time_s");
     if (settle != run->metrics.end() && std::isfinite(settle->second)) {
       c.settle_max = std::max(c.settle_max, settle->second);
-      if (reference) c.step_start = run->params.at("reference").value("start_s", 0.0);
+      if (reference) c.step_start = reference_number(*run, "start_s");
     }
   }
   return c;
@@ -93,7 +99,8 @@ void write_output_and_error(const Curves& c, const std::string& ref, const std::
   }
   page.draw(magnitude, stem + "_elog.svg");
   place(page, stem + "_y.svg", "output of every controller over " + ref);
-  if (c.settle_max > 0) {
+  // A report's numbers are a stranger's: a zoom whose end is not finite (settling 1e308 s) is left out.
+  if (c.settle_max > 0 && std::isfinite((c.step_start + 3 * c.settle_max) * 1e3)) {
     Figure zoom = time_figure(c.curves, "the transient: three times the slowest settling", "position (µm)", Signal::y,
                               1e6, true);
     zoom.x_range = {c.step_start * 1e3, (c.step_start + 3 * c.settle_max) * 1e3};
@@ -102,7 +109,7 @@ void write_output_and_error(const Curves& c, const std::string& ref, const std::
   }
   place(page, stem + "_e.svg", "tracking error");
   place(page, stem + "_elog.svg", "tracking error magnitude");
-  if (c.dwell > 0) {
+  if (c.dwell > 0 && std::isfinite(3 * c.dwell * 1e3)) {
     Figure zoom = time_figure(c.curves, "the first three stairs", "position (nm)", Signal::y, 1e9, true);
     zoom.x_range = {0.0, 3 * c.dwell * 1e3};
     page.draw(zoom, stem + "_zoom.svg");

@@ -121,7 +121,7 @@ TEST(Report, SchemaVersionIsCheckedOnRead) {
       return std::string(e.what());
     }
     return std::string();
-  }(), HasSubstr("broken.json: malformed report"));
+  }(), HasSubstr("broken.json: runs[0].status: missing"));  // the member named, not the JSON library's text
 }
 
 TEST(Report, WritesAtomically) {
