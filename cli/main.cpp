@@ -2,6 +2,7 @@
 // input, 3 for an internal error, 4 for an output that could not be written.
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -38,6 +39,9 @@ int run_action(const cli::CliState& state) {
     return 2;
   } catch (const OutputError& e) {
     std::cerr << "ctrlbench: " << e.what() << "\n";
+    return 4;
+  } catch (const std::bad_alloc&) {  // what is read is bounded by its cost; this is the net under the bounds
+    std::cerr << "ctrlbench: out of memory (std::bad_alloc)\n";
     return 4;
   } catch (const std::exception& e) {
     std::cerr << "ctrlbench: internal error: " << e.what() << "\n";

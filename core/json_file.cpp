@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/config_error.hpp"
+#include "core/memory_budget.hpp"
 
 namespace ctrlbench {
 namespace {
@@ -119,6 +120,13 @@ nlohmann::json read_json_file(const std::filesystem::path& path, JsonLimits limi
   if (static_cast<std::size_t>(st.st_size) > limits.max_bytes) {
     throw ConfigError(name + ": " + std::to_string(st.st_size) + " bytes, more than the " +
                       std::to_string(limits.max_bytes) + " a JSON input may have");
+  }
+  const double needs = static_cast<double>(st.st_size) * limits.memory_per_byte;
+  if (const double available = memory_available_bytes(); needs > available) {
+    throw ConfigError(name + ": " + std::to_string(st.st_size) + " bytes; reading it may take " +
+                      std::to_string(static_cast<long long>(needs / 1e6)) + " MB of memory (" +
+                      std::to_string(static_cast<int>(limits.memory_per_byte)) + " a byte), more than the " +
+                      std::to_string(static_cast<long long>(available / 1e6)) + " MB this process may still take");
   }
   std::string text;
   char buf[65536];

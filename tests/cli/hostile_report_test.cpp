@@ -123,5 +123,32 @@ TEST_F(HostileReport, APageOfAbsurdNumbersIsDrawnWithoutTheirZoom) {
   EXPECT_FALSE(fs::exists(dir_ / "page/fig/step_1um_transient.svg"));
 }
 
+// A report far under the size bound (1 GiB) can still take more memory than the process may:
+// a list of 10 million zeros is 20 MB of text and some 500 MB in memory. Under an address-space
+// limit (RLIMIT_AS, `ulimit -v`) it is refused before it is read, exit 2 naming the file and
+// the cost; it used to end in std::bad_alloc halfway. A small report passes the same limit.
+TEST_F(HostileReport, AReportIsBoundedByWhatItCostsInMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: an RLIMIT_AS says nothing here";
+#endif
+  nlohmann::json forged = good_report();
+  forged["runs"][0]["params"]["controller"]["zeros"] = "ZEROS";
+  std::string text = forged.dump();
+  std::string zeros = "[0";
+  for (int i = 1; i < 10'000'000; ++i) zeros += ",0";
+  text.replace(text.find("\"ZEROS\""), 7, zeros + "]");
+  write("big.json", text);
+  auto limited = [&](const std::string& args) {  // 450 MB of address space
+    return run_command("cd '" + dir_.string() + "' && sh -c 'ulimit -v 450000; exec " + CTRLBENCH_EXE + " " + args + "'");
+  };
+  const CommandResult big = limited("export big.json -o big.csv");
+  EXPECT_EQ(big.code, 2) << big.output;
+  EXPECT_THAT(big.output, AllOf(HasSubstr("big.json: " + std::to_string(text.size()) + " bytes; reading it may take "),
+                                HasSubstr("MB this process may still take")));
+  EXPECT_FALSE(fs::exists(dir_ / "big.csv"));
+  const CommandResult small = limited("export good.json -o good.csv");
+  EXPECT_EQ(small.code, 0) << small.output;
+}
+
 }  // namespace
 }  // namespace ctrlbench::testing
