@@ -1,9 +1,11 @@
-// The ctrlbench command line: the subcommands of cli/subcommands.cpp, exit 2 for bad
-// input, 3 for an internal error, 4 for an output that could not be written.
+// The ctrlbench command line: the subcommands of cli/subcommands.cpp, exit 2 for bad input,
+// 3 for an internal error, 4 for memory that ran out or an output that could not be written.
 #include <cstdlib>
 #include <iostream>
 #include <new>
 #include <string>
+
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -30,6 +32,15 @@ Registries load_registries(const std::vector<std::string>& plugins) {
   return reg;
 }
 
+// Any allocation that fails, wherever: a message and exit 4. Not an exception: the JSON
+// library allocates while it destroys a tree, so a std::bad_alloc thrown while parsing would
+// meet a second one in a destructor and end in std::terminate, SIGABRT.
+[[noreturn]] void out_of_memory() {
+  static const char message[] = "ctrlbench: out of memory\n";
+  [[maybe_unused]] const ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
+  ::_exit(4);
+}
+
 // The chosen subcommand's action: its exit code, or the one of what it threw, with the message.
 int run_action(const cli::CliState& state) {
   try {
@@ -40,7 +51,7 @@ int run_action(const cli::CliState& state) {
   } catch (const OutputError& e) {
     std::cerr << "ctrlbench: " << e.what() << "\n";
     return 4;
-  } catch (const std::bad_alloc&) {  // what is read is bounded by its cost; this is the net under the bounds
+  } catch (const std::bad_alloc&) {  // an array new of a size beyond reach (out_of_memory has the rest)
     std::cerr << "ctrlbench: out of memory (std::bad_alloc)\n";
     return 4;
   } catch (const std::exception& e) {
@@ -63,6 +74,7 @@ int after_flushing_standard_output(int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::set_new_handler(out_of_memory);
   CLI::App app{"ctrlbench: benchmark and compare feedback controllers (TSM+SMDO of Li & Yang 2014, "
                "PID, boundary-layer SMC, TSM) on shared plants and references."};
   app.set_version_flag("--version", std::string("ctrlbench ") + build_info::kVersion);

@@ -150,5 +150,20 @@ TEST_F(HostileReport, AReportIsBoundedByWhatItCostsInMemory) {
   EXPECT_EQ(small.code, 0) << small.output;
 }
 
+// An allocation that fails all the same (a run forced past its memory estimate: 5e9 rows of
+// trace under a 1 GB address space) ends the command with a message and exit 4: not a case's
+// error with exit 0, not std::terminate and SIGABRT.
+TEST_F(HostileReport, AnAllocationThatFailsIsExit4NeverASignal) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: an RLIMIT_AS says nothing here";
+#endif
+  write("big.json", quick_suite({{"sim", R"({"dt_s": 1e-8, "duration_s": 50, "decimation": 1})"}}));
+  const CommandResult r = run_command("cd '" + dir_.string() + "' && sh -c 'ulimit -v 1000000; exec " + CTRLBENCH_EXE +
+                                      " run big.json --no-timing --force --threads 1 -o r.json'");
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("ctrlbench: out of memory"));
+  EXPECT_FALSE(fs::exists(dir_ / "r.json"));
+}
+
 }  // namespace
 }  // namespace ctrlbench::testing
