@@ -140,8 +140,10 @@ nlohmann::json to_json(const Run& run) {
 
 namespace {
 
-// A run's parameters as the page and the tables read them: an object of objects, by part.
+// A run's parameters as the page and the tables read them: an object of objects, by part, or
+// null (a case whose process crashed before it said them).
 nlohmann::json params_from_json(const JsonField& params) {
+  if (params.is_null()) return nullptr;
   params.for_each_member([](const std::string&, const JsonField& part) { part.object(); });
   return params.json();
 }
