@@ -38,6 +38,13 @@ class TuneCli : public ::testing::Test {
     return p;
   }
   std::string path(const std::string& name) const { return scratch_.file(name); }
+  // Exit 2 with `message`, and nothing written.
+  void expect_refused(const std::string& kd_range, const std::string& message) {
+    const auto r = run_ctrlbench("tune " + suite(kd_range) + " -o " + path("t.json"));
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(message));
+    EXPECT_FALSE(fs::exists(path("t.json")));
+  }
   ctrlbench::testing::ScratchDir scratch_{"tune_cli"};
 };
 
@@ -60,10 +67,7 @@ TEST_F(TuneCli, WritesATunedSuiteThatRunsOnTheHeldOutSeeds) {
 }
 
 TEST_F(TuneCli, ABadTuningBlockExitsWith2NamingTheField) {
-  const auto r = run_ctrlbench("tune " + suite(R"({"min": 0, "max": 1, "scale": "log"})") + " -o " + path("t.json"));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("controllers[0].tune.kd: a log range must not reach 0"));
-  EXPECT_FALSE(fs::exists(path("t.json")));
+  expect_refused(R"({"min": 0, "max": 1, "scale": "log"})", "controllers[0].tune.kd: a log range must not reach 0");
 }
 
 TEST_F(TuneCli, AnInfeasibleTuningExitsWith1AndKeepsTheEntrysParams) {
@@ -81,10 +85,8 @@ TEST_F(TuneCli, AnInfeasibleTuningExitsWith1AndKeepsTheEntrysParams) {
 TEST_F(TuneCli, AStartValueOutsideItsRangeIsRefusedNamingTheField) {
   // The entry's kd = 0.01: a tuning from the clamped 1e-3 would tune, and a budget-1 tuning
   // would judge, gains the entry does not have.
-  const auto r = run_ctrlbench("tune " + suite(R"({"min": 1e-4, "max": 1e-3, "scale": "log"})") + " -o " + path("t.json"));
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("controllers[0].tune.kd: pd's own kd = 0.01 lies outside the range [0.0001, 0.001]"));
-  EXPECT_FALSE(fs::exists(path("t.json")));
+  expect_refused(R"({"min": 1e-4, "max": 1e-3, "scale": "log"})",
+                 "controllers[0].tune.kd: pd's own kd = 0.01 lies outside the range [0.0001, 0.001]");
 }
 
 TEST_F(TuneCli, ACostThatRanksNothingExitsWith1KeepsTheParamsAndItsPageDraws) {
