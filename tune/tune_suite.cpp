@@ -25,7 +25,8 @@ void set_start(const Suite& s, const Registries& reg, const TuningBlock& b, Cont
       throw ConfigError(s.source + ": controllers[" + std::to_string(o.index) + "].tune." + a.name + ": " + o.label +
                         "'s own " + a.name + " = " + format_value(value) + " lies outside the range [" +
                         format_value(a.min) + ", " + format_value(a.max) +
-                        "] the tuner starts from it; widen the range or change the entry's params." + a.name);
+                        "], and every start begins at the entry's own values: widen the range or change the entry's "
+                        "params." + a.name);
     }
     o.start.push_back(o.space.coordinate(i, value));
     o.start_params[a.name] = value;
