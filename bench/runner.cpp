@@ -53,7 +53,7 @@ Trace simulate_into(report::Run& run, SampledPlant& plant, Controller& controlle
   run.metrics = metrics.finish();
   // A limit cycle never diverges: judged on its metrics (metrics/loop_health.hpp).
   if (!trace.diverged) {
-    if (const auto failure = loop_failure(run.metrics, metrics.reference_excursion())) {
+    if (const auto failure = loop_failure(run.metrics, metrics.reference_scale())) {
       run.status = failure->status;
       run.cause = failure->cause;
     }

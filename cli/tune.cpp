@@ -46,7 +46,9 @@ std::string verdict_flags(const tune::ControllerOutcome& o) {
                         : std::string("one start");
   out += o.starts[o.kept].converged ? ", converged" : ", NOT CONVERGED (the best cost fell by more than 1 % in the last "
                                                       "quarter of the budget)";
-  for (const auto& name : o.binding) out += ", the range binds: " + name + " at its edge";
+  for (std::size_t i = 0; i < o.binding.size(); ++i) {
+    out += (i == 0 ? ", the range binds (a tuned value at its edge): " : ", ") + o.binding[i];
+  }
   if (!o.result.shortfall.empty()) out += ", " + std::to_string(o.result.evaluations) + " evaluations: " + o.result.shortfall;
   return out;
 }
@@ -82,9 +84,9 @@ class TuneProgress final : public tune::TuneObserver {
                      std::to_string(st.evaluations) + " evaluations" + (st.converged ? "" : ", not converged") +
                      (k == o.kept ? "  <- kept" : ""));
     }
-    const tune::Point& start = o.result.initial;
+    const tune::Point& start = o.entry_start;
     if (o.cost_flat) {
-      progress_.note(o.label + ": the cost was " + number(o.result.lowest_cost) + " for every candidate: it cannot " +
+      progress_.note(o.label + ": the cost was " + number(o.result.lowest_cost) + " for every feasible candidate: it cannot " +
                      "tell them apart (a cost metric that is 0 or unmeasured on every training case?); " +
                      "its params are not written");
     } else if (o.feasible()) {
@@ -135,7 +137,8 @@ int tune_command(const Registries& reg, TuneArgs args) {
   for (const auto& o : r.controllers) {
     if (o.tuned()) continue;
     std::cerr << "ctrlbench: " << o.label << ": "
-              << (o.feasible() ? "the cost was the same for every candidate" : "infeasible, no candidate met the constraints")
+              << (o.feasible() ? "the cost was the same for every feasible candidate"
+                            : "infeasible, no candidate met the constraints")
               << "; kept its params\n";
     status = 1;
   }

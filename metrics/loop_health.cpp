@@ -12,7 +12,7 @@ double value_of(const Metrics& m, const char* name) {
 
 }  // namespace
 
-std::optional<LoopFailure> loop_failure(const Metrics& m, double excursion) {
+std::optional<LoopFailure> loop_failure(const Metrics& m, double scale) {
   char cause[200];
   const double saturated = value_of(m, "saturation_fraction");
   if (saturated > kSaturatedFraction) {
@@ -21,10 +21,10 @@ std::optional<LoopFailure> loop_failure(const Metrics& m, double excursion) {
     return LoopFailure{"saturated", cause};
   }
   const double rmse = value_of(m, "rmse_m");
-  if (excursion > 0 && rmse > kOffTrackErrorRatio * excursion) {
+  if (scale > 0 && rmse > kOffTrackErrorRatio * scale) {
     std::snprintf(cause, sizeof cause,
-                  "RMS error %.3g m over the window, more than %.3g times the reference's excursion of %.3g m", rmse,
-                  kOffTrackErrorRatio, excursion);
+                  "RMS error %.3g m over the window, more than %.3g times the reference's scale of %.3g m", rmse,
+                  kOffTrackErrorRatio, scale);
     return LoopFailure{"off_track", cause};
   }
   return std::nullopt;

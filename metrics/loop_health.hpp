@@ -8,9 +8,10 @@
 /// - "saturated": its command sat at a limit for more than kSaturatedFraction of the
 ///   evaluation window (saturation_fraction), or
 /// - "off_track": its RMS error over the window exceeds kOffTrackErrorRatio times the
-///   reference's excursion over the window (peak to peak of r): whether by growth or by a
-///   standing offset, the loop did not follow what it was asked to. A reference that does not
-///   move over the window (a hold) is judged by the first rule alone.
+///   reference's scale (MetricsAccumulator::reference_scale(): the largest of its peak to
+///   peak over the window, a step's height and its level |r|): a runaway, ten times larger than
+///   anything the loop was asked for. A poor loop with a standing error of a few steps' height
+///   is not one; a reference at rest at 0 has no scale and is judged by the first rule alone.
 
 #include <optional>
 #include <string>
@@ -27,8 +28,8 @@ struct LoopFailure {
   std::string cause;   ///< the rule and the values that broke it
 };
 
-/// The failure of a run that ended ok, from its metrics and the reference's excursion over
-/// the window (MetricsAccumulator::reference_excursion()); nothing when the loop is healthy.
-std::optional<LoopFailure> loop_failure(const Metrics& metrics, double reference_excursion_m);
+/// The failure of a run that ended ok, from its metrics and the reference's scale
+/// (MetricsAccumulator::reference_scale()); nothing when the loop is healthy.
+std::optional<LoopFailure> loop_failure(const Metrics& metrics, double reference_scale_m);
 
 }  // namespace ctrlbench

@@ -6,6 +6,7 @@
 /// reference is absent, and one that applies but has no value (a step that never settles) is
 /// NaN, written as null.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -45,9 +46,14 @@ class MetricsAccumulator {
   Metrics finish() const;
   /// The stepped sine's response, one point per segment measured (empty for other references).
   std::vector<FrequencyPoint> frequency_response() const;
-  /// The reference's peak to peak over the window (0 before any row): the scale a loop's error
-  /// is judged against (loop_health.hpp).
-  double reference_excursion() const noexcept { return n_ ? r_max_ - r_min_ : 0.0; }
+  /// The scale a loop's error is judged against (loop_health.hpp): the largest of the
+  /// reference's peak to peak over the window, a step's height (a step at t = 0 is flat over
+  /// the window) and the reference's largest |r| there (its level); 0 before any row.
+  double reference_scale() const noexcept {
+    if (n_ == 0) return 0.0;
+    const double height = c_.step ? std::abs(c_.step->y1 - c_.step->y0) : 0.0;
+    return std::max({r_max_ - r_min_, height, std::abs(r_max_), std::abs(r_min_)});
+  }
 
  private:
   struct Settling {  // one step's (or stair's) transient

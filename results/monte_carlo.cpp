@@ -57,23 +57,32 @@ void summarize_run(Run& run, stats::Bootstrap& bootstrap) {
   run.metrics["failure_rate"] = s.failure_rate;
 }
 
-// What one sample of a pair contributes to a metric's comparison.
-enum class Outcome { value, worst, unranked };
+// What one sample of a pair contributes to a metric's comparison, best first: a value; ran ok
+// but the metric has no value and the metric table says that is the worst (a step that never
+// settles); failed. `unranked`: ran ok, no value, and no rule ranks its absence.
+enum class Outcome { value, missing_worst, failed, unranked };
 
 Outcome outcome_of(const std::string& status, double value, bool missing_is_worst) {
-  if (status != "ok") return Outcome::worst;  // a failed sample loses to any that ran ok
+  if (status != "ok") return Outcome::failed;
   if (std::isfinite(value)) return Outcome::value;
-  return missing_is_worst ? Outcome::worst : Outcome::unranked;
+  return missing_is_worst ? Outcome::missing_worst : Outcome::unranked;
 }
 
-// The pairs a missing value or a failure decides, added to the defined pairs' verdict.
+// A pair that a failure or a missing value decides, added to the defined pairs' verdict. An ok
+// sample beats a failed one, whatever its value; a value beats a missing-worst; equal levels
+// tie. A sample that is unranked is compared only with a failed one.
 void add_decided_by_missing(Outcome a, Outcome b, stats::Paired& p) {
-  if (a == Outcome::unranked || b == Outcome::unranked || (a == Outcome::value && b == Outcome::value)) return;
+  if (a == Outcome::value && b == Outcome::value) return;
+  const bool unranked = a == Outcome::unranked || b == Outcome::unranked;
+  if (unranked && a != Outcome::failed && b != Outcome::failed) return;
+  const auto rank = [](Outcome o) {
+    return static_cast<int>(o == Outcome::unranked ? Outcome::missing_worst : o);
+  };
   ++p.n_pairs;
   ++p.decided_by_missing;
-  if (a == b) {
+  if (rank(a) == rank(b)) {
     ++p.ties;
-  } else if (a == Outcome::value) {
+  } else if (rank(a) < rank(b)) {
     ++p.a_wins;
   } else {
     ++p.b_wins;
@@ -181,6 +190,7 @@ SampleSet samples_from_json(const JsonField& j) {
     stats::Summary sum;
     sum.n = a.at("n").get<std::size_t>();
     sum.n_samples = a.get_or("n_samples", count);  // reports before it have not written it
+    if (sum.n_samples != count || sum.n > count) a.fail("n and n_samples must not exceed the run's sample count");
     sum.mean = number(a.at("mean"));
     sum.median = number(a.at("median"));
     sum.p5 = number(a.at("p5"));
@@ -226,7 +236,11 @@ PairVerdict pair_from_json(const JsonField& j) {
     // Reports before missing values were counted have neither: every pair was a defined one.
     v.n_pairs = m.get_or("n_pairs", v.n);
     v.decided_by_missing = m.get_or("decided_by_missing", std::size_t{0});
-    if (v.a_wins + v.b_wins + v.ties != v.n_pairs) m.fail("wins and ties do not add up to n_pairs");
+    // Each count bounded first, so that their sum cannot wrap.
+    if (v.a_wins > v.n_pairs || v.b_wins > v.n_pairs || v.ties > v.n_pairs || v.n_pairs > kMaxSamplesPerRun ||
+        v.a_wins + v.b_wins + v.ties != v.n_pairs) {
+      m.fail("wins and ties do not add up to n_pairs");
+    }
     if (v.decided_by_missing > v.n_pairs || v.n_pairs - v.decided_by_missing != v.n) {
       m.fail("n_pairs is not n plus decided_by_missing");
     }

@@ -7,7 +7,8 @@ namespace ctrlbench::tune {
 
 bool converged(const OptimizerResult& run) {
   if (!run.best || run.evaluations < 2) return false;
-  const auto window = std::max(1LL, static_cast<long long>(kConvergenceWindow * static_cast<double>(run.evaluations)));
+  const long long final_stage = run.evaluations - std::min(run.final_stage_begin, run.evaluations);
+  const auto window = std::max(1LL, static_cast<long long>(kConvergenceWindow * static_cast<double>(final_stage)));
   const long long window_start = run.evaluations - window;
   // The best feasible cost as it stood when the window opened.
   double before = NAN;

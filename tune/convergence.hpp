@@ -14,9 +14,12 @@
 namespace ctrlbench::tune {
 
 /// The rule: the best feasible cost fell by less than kConvergenceTolerance of its final value
-/// over the last kConvergenceWindow of the run's evaluations (at least one evaluation). A run
-/// with nothing feasible, of one evaluation, or whose first feasible point came inside the
-/// window has not converged.
+/// over the last kConvergenceWindow of the evaluations of the run's final stage (the local
+/// polish and its restarts; the whole run for a one-stage algorithm), at least one evaluation.
+/// Of the final stage, not of the run: with isres+cobyla the last quarter of the run is exactly
+/// the polish, whose first steps improve the global stage's best by design. A run with nothing
+/// feasible, of one evaluation, or whose first feasible point came inside the window has not
+/// converged.
 inline constexpr double kConvergenceTolerance = 0.01;
 inline constexpr double kConvergenceWindow = 0.25;
 bool converged(const OptimizerResult& run);

@@ -33,7 +33,7 @@ CaseOutcome run_case(const Suite& s, const Registries& reg, const ComponentSpec&
     MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, c.steps));
     const Trace trace = simulate(*plant, *controller, *reference, sim, &metrics);
     out.metrics = metrics.finish();
-    const auto failure = trace.diverged ? std::nullopt : loop_failure(out.metrics, metrics.reference_excursion());
+    const auto failure = trace.diverged ? std::nullopt : loop_failure(out.metrics, metrics.reference_scale());
     out.ok = !trace.diverged && !failure;
     if (trace.diverged) out.why = "diverged: " + trace.cause;
     if (failure) out.why = failure->status + ": " + failure->cause;

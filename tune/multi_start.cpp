@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/uniform_real_distribution.hpp>
+
 #include "core/stream_key.hpp"
 #include "tune/convergence.hpp"
 
@@ -10,6 +13,15 @@ namespace ctrlbench::tune {
 
 std::uint64_t start_seed(std::uint64_t block_seed, std::size_t k) noexcept {
   return k == 0 ? block_seed : stream_seed(StreamKind::tuning_start, block_seed, k);
+}
+
+std::vector<double> start_point(const std::vector<double>& entry, std::uint64_t block_seed, std::size_t k) {
+  if (k == 0) return entry;
+  boost::random::mt19937_64 gen(start_seed(block_seed, k));
+  boost::random::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> z(entry.size());
+  for (double& c : z) c = unit(gen);
+  return z;
 }
 
 StartSummary summarize(std::uint64_t seed, const OptimizerResult& run, double wall_s) {

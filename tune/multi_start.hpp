@@ -3,9 +3,10 @@
 /// Multi-start tuning. One optimizer run's best cost depends on its seed: at a budget of 400 the
 /// nanopositioner's PID cost spread 29 % across three seeds, enough to flip a ranking. So each
 /// controller is tuned TuningBlock::starts times, every start an independent run with its own
-/// seed and the whole budget from the entry's own values; the best start is kept, and the
-/// spread of the starts' best costs is recorded beside it, so that a reader sees how far the
-/// tuned cost is from reproducible.
+/// seed and the whole budget: start 0 from the entry's own values, start k > 0 from a point
+/// drawn from its seed (a deterministic algorithm, COBYLA or DIRECT, would otherwise run the
+/// same search k times). The best start is kept, and the spread of the starts' best costs is
+/// recorded beside it, so that a reader sees how far the tuned cost is from reproducible.
 
 #include <cstdint>
 #include <string>
@@ -16,10 +17,15 @@
 
 namespace ctrlbench::tune {
 
-/// Start 0 runs with the block's seed (a one-start tuning is the single run it always was);
+/// Start 0 runs with the block's seed (a one-start tuning is the single run of that seed);
 /// start k > 0 with a seed hashed from (block seed, k), unrelated to the block's seed + r that
 /// a run's own restarts use.
 std::uint64_t start_seed(std::uint64_t block_seed, std::size_t k) noexcept;
+
+/// Where start k begins: `entry` (the entry's own values, as coordinates) for k = 0, else a
+/// point uniform in the unit cube drawn from start_seed(block_seed, k) (Boost.Random: the same
+/// point with every standard library).
+std::vector<double> start_point(const std::vector<double>& entry, std::uint64_t block_seed, std::size_t k);
 
 /// What one start found.
 struct StartSummary {

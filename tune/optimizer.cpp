@@ -46,6 +46,7 @@ class Run {
         block_.stages.size() > 1 ? std::max(1LL, std::llround(kGlobalShare * static_cast<double>(block_.budget)))
                                  : block_.budget;
     for (std::size_t i = 0; i < block_.stages.size(); ++i) {
+      if (i + 1 == block_.stages.size()) r_.final_stage_begin = block_.stages.size() > 1 ? r_.evaluations : 0;
       stage(block_.stages[i], i + 1 < block_.stages.size() ? global_end : block_.budget, n, seed_, kLocalInitialStep);
     }
     // A stage that stopped early (COBYLA converged, DIRECT finished its division) leaves
@@ -123,8 +124,11 @@ class Run {
     if (r_.evaluations >= limit_) return nullptr;
     Point p{z, objective_(z), ++r_.evaluations};
     constraints_ = p.eval.g.size();
-    r_.lowest_cost = p.evaluation == 1 ? p.eval.cost : std::min(r_.lowest_cost, p.eval.cost);
-    r_.highest_cost = p.evaluation == 1 ? p.eval.cost : std::max(r_.highest_cost, p.eval.cost);
+    if (p.eval.feasible()) {
+      const bool first = r_.feasible_evaluations++ == 0;
+      r_.lowest_cost = first ? p.eval.cost : std::min(r_.lowest_cost, p.eval.cost);
+      r_.highest_cost = first ? p.eval.cost : std::max(r_.highest_cost, p.eval.cost);
+    }
     bool improved = false;
     if (p.eval.feasible() && (!r_.best || better(p.eval, r_.best->eval))) {
       r_.best = p;

@@ -43,9 +43,14 @@ struct OptimizerResult {
   std::vector<StageRecord> stages;
   /// Empty when `evaluations` is the budget; else why the run made fewer.
   std::string shortfall;
-  /// The least and the greatest cost of all evaluations, feasible or not: equal when the cost
-  /// cannot tell candidates apart.
+  /// The least and the greatest cost of the feasible evaluations, and how many there were:
+  /// with two or more, equal costs mean the cost cannot tell candidates apart. (Infeasible
+  /// ones are left out: a failed case costs kUnmeasuredCost, which says nothing of the cost.)
   double lowest_cost = 0.0, highest_cost = 0.0;
+  long long feasible_evaluations = 0;
+  /// Evaluations made before the last stage began (0 for a one-stage algorithm): the
+  /// convergence window is a share of what came after (convergence.hpp).
+  long long final_stage_begin = 0;
 };
 
 using Objective = std::function<Evaluation(const std::vector<double>& z)>;

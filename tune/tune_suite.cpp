@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "tune/convergence.hpp"
@@ -22,8 +23,10 @@ void set_start(const Suite& s, const Registries& reg, const TuningBlock& b, Cont
     const Axis& a = o.space.axes()[i];
     const double value = v.number(a.name);
     if (!(value >= a.min && value <= a.max)) {
+      const bool given = effective_params(cs, b.train_full).contains(a.name);
       throw ConfigError(s.source + ": controllers[" + std::to_string(o.index) + "].tune." + a.name + ": " + o.label +
-                        "'s own " + a.name + " = " + format_value(value) + " lies outside the range [" +
+                        "'s " + (given ? "own " : "declared default ") + a.name + " = " + format_value(value) +
+                        " lies outside the range [" +
                         format_value(a.min) + ", " + format_value(a.max) +
                         "], and every start begins at the entry's own values: widen the range or change the entry's "
                         "params." + a.name);
@@ -61,6 +64,19 @@ nlohmann::json ControllerOutcome::params() const {
 
 namespace {
 
+// Every feasible evaluation of every start cost the same, and there were two or more.
+bool flat_cost(const std::vector<OptimizerResult>& runs) {
+  long long feasible = 0;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& r : runs) {
+    if (r.feasible_evaluations == 0) continue;
+    feasible += r.feasible_evaluations;
+    lo = std::min(lo, r.lowest_cost);
+    hi = std::max(hi, r.highest_cost);
+  }
+  return feasible >= 2 && lo == hi;
+}
+
 // Every start of one controller, then the kept one and what the starts say about it.
 void tune_controller(const Suite& s, const TuningBlock& b, const Evaluator& evaluate, ControllerOutcome& o,
                      TuneObserver& observer) {
@@ -84,14 +100,14 @@ void tune_controller(const Suite& s, const TuningBlock& b, const Evaluator& eval
     const std::uint64_t seed = start_seed(b.seed, k);
     const auto t0 = std::chrono::steady_clock::now();
     runs.push_back(optimize(
-        o.start, b, seed, [&](const std::vector<double>& z) { return evaluate(o.params_at(z)); }, on_evaluation));
+        start_point(o.start, b.seed, k), b, seed, [&](const std::vector<double>& z) { return evaluate(o.params_at(z)); },
+        on_evaluation));
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     o.starts.push_back(summarize(seed, runs.back(), wall_s));
     o.wall_s += wall_s;
   }
-  o.cost_flat = b.budget > 1 && std::all_of(runs.begin(), runs.end(), [&](const OptimizerResult& r) {
-                  return r.lowest_cost == r.highest_cost && r.lowest_cost == runs.front().lowest_cost;
-                });
+  o.entry_start = runs.front().initial;
+  o.cost_flat = flat_cost(runs);
   o.kept = best_start(runs);
   o.result = std::move(runs[o.kept]);
   o.spread = cost_spread(o.starts);

@@ -31,12 +31,13 @@ struct ControllerOutcome {
   std::vector<std::string> constraint_names;
   std::size_t training_cases = 0;
   OptimizerResult result;            ///< the kept start's run (while tuning: the current start's)
+  Point entry_start;                 ///< the entry's own values, evaluated by start 0
   std::vector<StartSummary> starts;  ///< every start, in order
   std::size_t kept = 0;              ///< index into `starts` of `result`
   double spread = 0.0;               ///< cost_spread(starts)
   std::vector<std::string> binding;  ///< axes whose tuned value sits on a range edge
-  /// More than one candidate was evaluated and every one cost the same: the cost cannot tell
-  /// candidates apart (a metric that is 0, or unmeasured, on every training case).
+  /// Two or more feasible candidates were evaluated and every one cost the same: the cost
+  /// cannot tell candidates apart (a metric that is 0, or unmeasured, on every training case).
   bool cost_flat = false;
   double wall_s = 0.0;               ///< all starts
   std::vector<double> start;       ///< the entry's own values, as coordinates

@@ -42,7 +42,7 @@ void add_starts(const ControllerOutcome& o, nlohmann::json& r) {
                       {"wall_s", st.wall_s}});
   }
   r["starts"] = std::move(starts);
-  r["kept_start"] = o.kept;
+  r["kept_start"] = o.kept + 1;  // 1-based, as the output and the docs count starts
   r["spread"] = number_or_null(o.spread);
   r["converged"] = o.kept < o.starts.size() && o.starts[o.kept].converged;
   r["range_binds"] = o.binding;
@@ -74,7 +74,7 @@ nlohmann::json tuning_record(const TuningBlock& b, const ControllerOutcome& o, u
                       {"wall_s", o.wall_s},
                       {"ranges", std::move(axes)},
                       {"feasible", o.feasible()},
-                      {"initial", point_json(o, o.result.initial)},
+                      {"initial", point_json(o, o.entry_start)},
                       {"best_so_far", std::move(curve)}};
   add_starts(o, r);
   if (o.result.best) {

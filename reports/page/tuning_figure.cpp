@@ -73,7 +73,9 @@ std::vector<TunedRow> tuned_rows(const nlohmann::json& suite) {
     row.starts = std::max<std::size_t>(1, starts.size());
     row.spread = number_at(rec, "spread");
     row.converged = flag_at(rec, "converged");
+    row.convergence_recorded = rec.contains("converged") && rec.at("converged").is_boolean();
     row.cost_flat = flag_at(rec, "cost_flat");
+    if (row.cost_flat) row.params = row.start_params;  // what the tuned suite kept
     if (rec.contains("range_binds") && rec.at("range_binds").is_array()) {
       for (const auto& name : rec.at("range_binds")) {
         if (name.is_string()) row.range_binds += (row.range_binds.empty() ? "" : ", ") + name.get<std::string>();

@@ -26,6 +26,7 @@ struct TunedRow {
   std::size_t starts = 1;   ///< independent optimizer runs (records before multi-start: 1)
   double spread = NAN;      ///< of the starts' best costs; NaN: fewer than two feasible
   bool converged = false;   ///< the kept start, by the rule of tune/convergence.hpp
+  bool convergence_recorded = false;  ///< false for records written before the rule
   bool cost_flat = false;   ///< every candidate cost the same: nothing was tuned
   std::string range_binds;  ///< "kp, kd": tuned values on an edge of their range
 };

@@ -25,8 +25,8 @@ std::string spread_text(const TunedRow& t) {
 // What a reader must know before trusting the tuned cost: flagged, not hidden in the record.
 std::string warnings_text(const TunedRow& t) {
   std::string out;
-  if (t.cost_flat) out += "the cost was the same for every candidate: nothing was tuned. ";
-  if (!t.converged) out += "not converged (the best cost fell more than 1 % in the last quarter of the budget). ";
+  if (t.cost_flat) out += "the cost was the same for every feasible candidate: nothing was tuned. ";
+  if (t.convergence_recorded && !t.converged) out += "not converged (the best cost fell more than 1 % in the last quarter of the budget). ";
   if (!t.range_binds.empty()) out += "the range binds: " + t.range_binds + ". ";
   return out.empty() ? "none" : out;
 }

@@ -103,7 +103,7 @@ TEST_F(TuneCli, ACostThatRanksNothingExitsWith1KeepsTheParamsAndItsPageDraws) {
   const std::string out = path("tuned.json");
   const auto r = run_ctrlbench("tune " + in + " -o " + out);
   EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("pd: the cost was 0 for every candidate: it cannot tell them apart"));
+  EXPECT_THAT(r.output, HasSubstr("pd: the cost was 0 for every feasible candidate: it cannot tell them apart"));
   nlohmann::json tuned;
   std::ifstream(out) >> tuned;
   EXPECT_EQ(tuned["controllers"][0]["params"], s["controllers"][0]["params"]);
@@ -112,7 +112,7 @@ TEST_F(TuneCli, ACostThatRanksNothingExitsWith1KeepsTheParamsAndItsPageDraws) {
   EXPECT_EQ(page.code, 0) << page.output;
   std::ifstream html(path("page") + "/index.html");
   const std::string body((std::istreambuf_iterator<char>(html)), {});
-  EXPECT_THAT(body, HasSubstr("the cost was the same for every candidate: nothing was tuned"));
+  EXPECT_THAT(body, HasSubstr("the cost was the same for every feasible candidate: nothing was tuned"));
 }
 
 TEST_F(TuneCli, EachStartIsReportedAndTheKeptOneFlaggedWithTheSpread) {
@@ -134,7 +134,7 @@ TEST_F(TuneCli, EachStartIsReportedAndTheKeptOneFlaggedWithTheSpread) {
     hi = std::max(hi, st["cost"].get<double>());
   }
   EXPECT_EQ(rec["best"]["cost"].get<double>(), lo);  // the kept start is the cheapest
-  EXPECT_EQ(rec["starts"][rec["kept_start"].get<std::size_t>()]["cost"].get<double>(), lo);
+  EXPECT_EQ(rec["starts"][rec["kept_start"].get<std::size_t>() - 1]["cost"].get<double>(), lo);  // 1-based
   EXPECT_DOUBLE_EQ(rec["spread"].get<double>(), (hi - lo) / lo);
 }
 

@@ -60,8 +60,9 @@ TEST(TuningFigure, TheRowSaysHowFarTheStartsAgreeAndWhatBinds) {
   EXPECT_TRUE(rows[0].converged);
   EXPECT_EQ(rows[0].range_binds, "kp, kd");
   EXPECT_FALSE(rows[0].cost_flat);
-  EXPECT_EQ(rows[1].starts, 1u);  // a record from before multi-start
-  EXPECT_FALSE(rows[1].converged);
+  EXPECT_EQ(rows[1].starts, 1u);  // a record from before multi-start, which judged no convergence
+  EXPECT_FALSE(rows[1].convergence_recorded);
+  EXPECT_TRUE(rows[0].convergence_recorded);
 }
 
 TEST(TuningFigure, AForgedRecordIsDrawnAsFarAsItIsLegalAndAZeroCostIsNotOnALogAxis) {

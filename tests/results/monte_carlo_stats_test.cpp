@@ -163,24 +163,28 @@ stats::Paired pair_of(const std::string& metric, const std::vector<double>& a, c
 
 TEST(MonteCarloReport, ASettledStepBeatsOneThatNeverSettlesAndAnOkSampleAFailedOne) {
   const double none = std::nan("");
-  const std::vector<std::string> ok(6, "ok");
+  const std::vector<std::string> ok(7, "ok");
   std::vector<std::string> b_status = ok;
-  b_status[5] = "saturated";
+  b_status[5] = b_status[6] = "saturated";
   // Samples: defined (a wins), defined (b wins), a settles b not, b settles a not, neither
-  // settles, b failed.
+  // settles, b failed against a value, b failed against a step of a's that never settles.
   const stats::Paired p =
-      pair_of("settling_time_s", {1, 3, 2, none, none, 4}, {2, 1, none, 5, none, 1}, ok, b_status);
+      pair_of("settling_time_s", {1, 3, 2, none, none, 4, none}, {2, 1, none, 5, none, 1, 1}, ok, b_status);
   EXPECT_EQ(p.n, 2u);  // the mean difference's pairs
-  EXPECT_EQ(p.n_pairs, 6u);
-  EXPECT_EQ(p.decided_by_missing, 4u);
-  EXPECT_EQ(p.a_wins, 3u);  // 1 < 2, settled against never, ok against saturated
+  EXPECT_EQ(p.n_pairs, 7u);
+  EXPECT_EQ(p.decided_by_missing, 5u);
+  EXPECT_EQ(p.a_wins, 4u);  // 1 < 2, settled against never, ok against saturated twice
   EXPECT_EQ(p.b_wins, 2u);
   EXPECT_EQ(p.ties, 1u);    // neither settles
   EXPECT_DOUBLE_EQ(p.mean_diff, 0.5);
-  // rmse_m's missing value ranks nothing: that pair is left out, the failure still counts.
-  const stats::Paired q = pair_of("rmse_m", {1, 3, 2, none, 1, 4}, {2, 1, 1, 5, 1, 1}, ok, b_status);
-  EXPECT_EQ(q.n_pairs, 5u);
-  EXPECT_EQ(q.decided_by_missing, 1u);
+  // rmse_m's missing value ranks nothing against a value (that pair is left out), but an ok
+  // sample still beats a failed one.
+  const stats::Paired q = pair_of("rmse_m", {1, 3, 2, none, 1, 4, none}, {2, 1, 1, 5, 1, 1, 1}, ok, b_status);
+  EXPECT_EQ(q.n_pairs, 6u);
+  EXPECT_EQ(q.decided_by_missing, 2u);
+  EXPECT_EQ(q.a_wins, 3u);  // 1 < 2, and both of b's failures
+  EXPECT_EQ(q.b_wins, 2u);  // 3 > 1, 2 > 1
+  EXPECT_EQ(q.ties, 1u);    // 1 = 1
   EXPECT_EQ(q.a_wins + q.b_wins + q.ties, q.n_pairs);
 }
 
@@ -217,6 +221,7 @@ TEST(MonteCarloReport, AReaderRefusesMoreSamplesThanARunMayHave) {
   s["status"] = std::vector<std::string>(n, "ok");
   s["drawn"]["k"] = std::vector<double>(n, 1.0);
   s["metrics"]["rmse_m"] = std::vector<double>(n, 1e-9);
+  s["aggregates"]["rmse_m"]["n_samples"] = n;  // an aggregate's counts agree with its run's
   EXPECT_EQ(report::from_json(j, "mc.json").runs[0].samples->status.size(), n);
   s["count"] = n + 1;
   s["status"].push_back("ok");

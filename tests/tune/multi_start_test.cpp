@@ -69,6 +69,26 @@ TEST(Convergence, TheBestCostMayFallByAtMostOnePercentInTheLastQuarter) {
   EXPECT_FALSE(converged(single));  // one evaluation searched nothing
 }
 
+TEST(Convergence, TheWindowIsTheLastQuarterOfTheFinalStage) {
+  // A global stage of 75 evaluations, then a polish of 25 that improved by 20 % at its 5th
+  // (evaluation 80) and not after: the window is the polish's last 6, so it converged.
+  OptimizerResult r = improving(5.0, 4.0, 80);
+  r.final_stage_begin = 75;
+  EXPECT_TRUE(converged(r));
+  r = improving(5.0, 4.0, 95);  // improved inside the polish's last quarter
+  r.final_stage_begin = 75;
+  EXPECT_FALSE(converged(r));
+}
+
+TEST(MultiStart, StartZeroBeginsAtTheEntryAndTheOthersAtPointsOfTheirSeeds) {
+  const std::vector<double> entry{0.25, 0.75};
+  EXPECT_EQ(start_point(entry, 7, 0), entry);
+  const std::vector<double> a = start_point(entry, 7, 1), b = start_point(entry, 7, 2);
+  EXPECT_EQ(a, start_point(entry, 7, 1));  // reproducible
+  EXPECT_NE(a, b);
+  for (const double z : a) EXPECT_TRUE(z >= 0 && z < 1);
+}
+
 TEST(Convergence, AnAxisBindsWithinOnePercentOfEitherEndOfItsSearchCoordinate) {
   const SearchSpace space({{"kp", 1e2, 1e6, TuneScale::log}, {"ratio", 0, 1, TuneScale::linear}});
   EXPECT_EQ(binding_axes(space, {0.5, 0.5}), std::vector<std::string>{});
