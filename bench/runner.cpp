@@ -47,17 +47,11 @@ Trace simulate_into(report::Run& run, SampledPlant& plant, Controller& controlle
   Trace trace = simulate(plant, controller, reference, sim, &metrics);
   run.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.steps += trace.steps;
-  run.status = trace.diverged ? "diverged" : "ok";
   run.diverged_at_s = trace.diverged_at_s;
-  run.cause = trace.cause;
   run.metrics = metrics.finish();
-  // A limit cycle never diverges: judged on its metrics (metrics/loop_health.hpp).
-  if (!trace.diverged) {
-    if (const auto failure = loop_failure(run.metrics, metrics.reference_scale())) {
-      run.status = failure->status;
-      run.cause = failure->cause;
-    }
-  }
+  RunStatus judged = run_status(trace.diverged, trace.cause, run.metrics, metrics.reference_scale());
+  run.status = std::move(judged.status);
+  run.cause = std::move(judged.cause);
   run.frequency_response = metrics.frequency_response();
   return trace;
 }

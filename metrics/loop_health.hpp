@@ -23,13 +23,18 @@ namespace ctrlbench {
 inline constexpr double kSaturatedFraction = 0.5;
 inline constexpr double kOffTrackErrorRatio = 10.0;
 
-struct LoopFailure {
-  std::string status;  ///< "saturated" or "off_track"
-  std::string cause;   ///< the rule and the values that broke it
+struct RunStatus {
+  std::string status;  ///< "ok", "diverged", "saturated" or "off_track"
+  std::string cause;   ///< the rule and the values that broke it; empty when ok
 };
 
 /// The failure of a run that ended ok, from its metrics and the reference's scale
 /// (MetricsAccumulator::reference_scale()); nothing when the loop is healthy.
-std::optional<LoopFailure> loop_failure(const Metrics& metrics, double reference_scale_m);
+std::optional<RunStatus> loop_failure(const Metrics& metrics, double reference_scale_m);
+
+/// A simulated run's status, the one judgment the runner and the tuner share: "diverged" with
+/// the divergence's cause, else loop_failure()'s, else "ok".
+RunStatus run_status(bool diverged, const std::string& divergence_cause, const Metrics& metrics,
+                     double reference_scale_m);
 
 }  // namespace ctrlbench

@@ -33,10 +33,9 @@ CaseOutcome run_case(const Suite& s, const Registries& reg, const ComponentSpec&
     MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, c.steps));
     const Trace trace = simulate(*plant, *controller, *reference, sim, &metrics);
     out.metrics = metrics.finish();
-    const auto failure = trace.diverged ? std::nullopt : loop_failure(out.metrics, metrics.reference_scale());
-    out.ok = !trace.diverged && !failure;
-    if (trace.diverged) out.why = "diverged: " + trace.cause;
-    if (failure) out.why = failure->status + ": " + failure->cause;
+    const RunStatus judged = run_status(trace.diverged, trace.cause, out.metrics, metrics.reference_scale());
+    out.ok = judged.status == "ok";
+    if (!out.ok) out.why = judged.status + ": " + judged.cause;
   } catch (...) {  // a candidate a constructor refuses, a plugin's throw: infeasible, not fatal
     out.ok = false;
     out.why = "error: " + current_exception_text();

@@ -31,6 +31,17 @@ TEST(LoopHealth, AnRmsErrorBeyondTenTimesTheReferencesScaleIsOffTrack) {
   EXPECT_FALSE(loop_failure({}, 1e-6));
 }
 
+TEST(LoopHealth, ARunsStatusIsItsDivergenceFirstThenItsLoopFailureElseOk) {
+  const Metrics saturated{{"saturation_fraction", 0.9}, {"rmse_m", 0}};
+  const RunStatus d = run_status(true, "plant state not finite", saturated, 1e-6);
+  EXPECT_EQ(d.status, "diverged");
+  EXPECT_EQ(d.cause, "plant state not finite");
+  EXPECT_EQ(run_status(false, "", saturated, 1e-6).status, "saturated");
+  const RunStatus ok = run_status(false, "", {{"saturation_fraction", 0.1}, {"rmse_m", 1e-7}}, 1e-6);
+  EXPECT_EQ(ok.status, "ok");
+  EXPECT_EQ(ok.cause, "");
+}
+
 TEST(LoopHealth, TheScaleIsTheLargestOfTheWindowsPeakToPeakItsLevelAndAStepsHeight) {
   // r = 5 for 0.5 s (before the window), then 1 + 0.25·sin: the level 1.25, not 5.
   MetricsConfig c;
