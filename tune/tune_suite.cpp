@@ -17,17 +17,17 @@ namespace {
 // which evaluates the entry's gains, would judge) other gains than the entry's.
 void set_start(const Suite& s, const Registries& reg, const TuningBlock& b, ControllerOutcome& o) {
   const ComponentSpec& cs = s.controllers[o.index];
-  const ParamValues v = validate_params(reg.controllers.get(cs.name).specs, effective_params(cs, b.train_full), cs.name);
+  const nlohmann::json given = effective_params(cs, b.train_full);
+  const ParamValues v = validate_params(reg.controllers.get(cs.name).specs, given, cs.name);
   o.start_params = nlohmann::json::object();
   for (std::size_t i = 0; i < o.space.size(); ++i) {
     const Axis& a = o.space.axes()[i];
     const double value = v.number(a.name);
     if (!(value >= a.min && value <= a.max)) {
-      const bool given = effective_params(cs, b.train_full).contains(a.name);
       throw ConfigError(s.source + ": controllers[" + std::to_string(o.index) + "].tune." + a.name + ": " + o.label +
-                        "'s " + (given ? "own " : "declared default ") + a.name + " = " + format_value(value) +
-                        " lies outside the range [" +
-                        format_value(a.min) + ", " + format_value(a.max) +
+                        "'s " + (given.contains(a.name) ? "own " : "declared default ") + a.name + " = " +
+                        format_value(value) + " lies outside the range [" + format_value(a.min) + ", " +
+                        format_value(a.max) +
                         "], and every start begins at the entry's own values: widen the range or change the entry's "
                         "params." + a.name);
     }

@@ -38,6 +38,11 @@ class TuneCli : public ::testing::Test {
     return p;
   }
   std::string path(const std::string& name) const { return scratch_.file(name); }
+  static nlohmann::json read_json(const std::string& file) {
+    nlohmann::json j;
+    std::ifstream(file) >> j;
+    return j;
+  }
   // Exit 2 with `message`, and nothing written.
   void expect_refused(const std::string& kd_range, const std::string& message) {
     const auto r = run_ctrlbench("tune " + suite(kd_range) + " -o " + path("t.json"));
@@ -54,8 +59,7 @@ TEST_F(TuneCli, WritesATunedSuiteThatRunsOnTheHeldOutSeeds) {
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("pd  evaluation 1  cost"));
   EXPECT_THAT(r.output, HasSubstr("20 evaluations"));
-  nlohmann::json tuned;
-  std::ifstream(out) >> tuned;
+  nlohmann::json tuned = read_json(out);
   EXPECT_EQ(tuned["sim"]["seeds"], nlohmann::json::array({7, 8}));
   EXPECT_EQ(tuned["controllers"][0]["label"], "pd");
   EXPECT_EQ(tuned["controllers"][0]["tuning"]["evaluations"], 20);
@@ -76,8 +80,7 @@ TEST_F(TuneCli, AnInfeasibleTuningExitsWith1AndKeepsTheEntrysParams) {
                      " -o " + out);
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("pd: no candidate meets the constraints in 20 evaluations; the least violating"));
-  nlohmann::json tuned;
-  std::ifstream(out) >> tuned;
+  nlohmann::json tuned = read_json(out);
   EXPECT_EQ(tuned["controllers"][0]["params"]["kd"], 0.01);
   EXPECT_FALSE(tuned["controllers"][0]["tuning"]["feasible"].get<bool>());
 }
@@ -91,12 +94,7 @@ TEST_F(TuneCli, AStartValueOutsideItsRangeIsRefusedNamingTheField) {
 
 TEST_F(TuneCli, ACostThatRanksNothingExitsWith1KeepsTheParamsAndItsPageDraws) {
   // linear2 has no voltage limit: saturation_fraction is 0 for every candidate.
-  std::string text;
-  {
-    std::ifstream in(suite(R"({"min": 1e-4, "max": 1, "scale": "log"})"));
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  nlohmann::json s = nlohmann::json::parse(text);
+  nlohmann::json s = read_json(suite(R"({"min": 1e-4, "max": 1, "scale": "log"})"));
   s["tuning"]["cost"] = {{"saturation_fraction", {{"weight", 1}}}};
   const std::string in = path("flat.json");
   std::ofstream(in) << s.dump();
@@ -104,8 +102,7 @@ TEST_F(TuneCli, ACostThatRanksNothingExitsWith1KeepsTheParamsAndItsPageDraws) {
   const auto r = run_ctrlbench("tune " + in + " -o " + out);
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("pd: the cost was 0 for every feasible candidate: it cannot tell them apart"));
-  nlohmann::json tuned;
-  std::ifstream(out) >> tuned;
+  nlohmann::json tuned = read_json(out);
   EXPECT_EQ(tuned["controllers"][0]["params"], s["controllers"][0]["params"]);
   EXPECT_TRUE(tuned["controllers"][0]["tuning"]["cost_flat"].get<bool>());
   const auto page = run_ctrlbench("run " + out + " --no-timing -o " + path("r.json") + " --html " + path("page"));
@@ -123,8 +120,7 @@ TEST_F(TuneCli, EachStartIsReportedAndTheKeptOneFlaggedWithTheSpread) {
   EXPECT_THAT(r.output, HasSubstr("pd  start 1 (seed 1): cost "));
   EXPECT_THAT(r.output, HasSubstr("<- kept"));
   EXPECT_THAT(r.output, HasSubstr("tuning spread "));
-  nlohmann::json tuned;
-  std::ifstream(out) >> tuned;
+  nlohmann::json tuned = read_json(out);
   const auto& rec = tuned["controllers"][0]["tuning"];
   ASSERT_EQ(rec["starts"].size(), 3u);
   EXPECT_EQ(rec["evaluations_total"], 60);
