@@ -17,16 +17,18 @@ struct CompareArgs {
   std::string policy;
   std::string format = "text";
   std::string only = "all";
+  std::string correction;  // empty: the policy's
   bool normalize = false;
 };
 
 int run_compare(const CompareArgs& args) {
   const report::Report base = read_report_or_fail(args.base);
   const report::Report next = read_report_or_fail(args.next);
-  const report::Policy policy =
+  report::Policy policy =
       args.policy.empty() ? report::Policy::builtin() : read_input(args.policy, [&] {
         return report::Policy::parse(read_json_file(args.policy, kConfigJsonLimits), args.policy);
       });
+  if (!args.correction.empty()) stats::parse_correction(args.correction, policy.correction);  // checked by CLI11
   const auto scope = args.only == "accuracy" ? report::Scope::accuracy
                      : args.only == "timing" ? report::Scope::timing
                      : args.only == "instructions" ? report::Scope::instructions
@@ -60,6 +62,10 @@ void add_compare(CLI::App& sub, CliState& state) {
                                        "instructions (the counts of ctrlbench cost alone)")
       ->check(CLI::IsMember({"all", "accuracy", "timing", "instructions"}))
       ->capture_default_str();
+  sub.add_option("--correction", args->correction,
+                 "how the Monte Carlo tests of one compare are corrected together: holm (the family-wise error, "
+                 "default), bh (Benjamini-Hochberg, the false discovery rate) or none; overrides the policy's")
+      ->check(CLI::IsMember({"holm", "bh", "none"}));
   sub.add_flag("--normalize", args->normalize, "judge timing on ratios divided by the two reports' calibration-"
                                                "kernel ratio (machines of different speed)");
   on_parsed(sub, state, [args](const Registries&) { return run_compare(*args); });

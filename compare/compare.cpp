@@ -7,16 +7,17 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <optional>
 #include <set>
 #include <stdexcept>
 
-#include "core/stats/shift.hpp"
+#include "compare/judging.hpp"
+#include "compare/sample_tests.hpp"
 
 namespace ctrlbench::report {
-namespace {
+using judging::judged_value;
+using judging::verdict_of;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+namespace {
 
 // The id names a case by its labels; parameters are what may change between two reports.
 std::string key_of(const Run& r) { return r.id + "|" + std::to_string(r.seed); }
@@ -60,25 +61,6 @@ Rule rule(std::string metric, Direction d, double abs_tol = 0.0) {
   return r;
 }
 
-// A value as its direction judges it: a signed error counts by its size.
-double judged_value(double x, Direction d) { return d == Direction::abs_lower ? std::abs(x) : x; }
-
-// The one place that says which way is worse. `delta` is new − base of the judged values
-// (judged_value: |x| for abs_lower); for two_sided any move is.
-bool worse(Direction d, double delta) {
-  switch (d) {
-    case Direction::higher: return delta < 0;
-    case Direction::two_sided: return true;
-    default: return delta > 0;  // lower, abs_lower
-  }
-}
-
-// The verdict on a move beyond tolerance: an informational metric's is listed, never judged.
-Verdict verdict_of(Direction d, double delta) {
-  if (d == Direction::informational) return Verdict::changed;
-  return worse(d, delta) ? Verdict::regressed : Verdict::improved;
-}
-
 double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
@@ -90,58 +72,6 @@ bool same_draws(const SampleSet& a, const SampleSet& b) {
   return a.seed == b.seed && a.status.size() == b.status.size() && a.drawn == b.drawn;
 }
 
-// Sample i's value of `metric` as judged (|x| for a signed error whose size counts), NaN where
-// it does not enter: a sample not ok, or without a value. failure_rate's value is the sample's
-// failure, 1 or 0, over every sample.
-double sample_value(const SampleSet& s, const std::vector<double>* values, std::size_t i, Direction d) {
-  if (!values) return s.status[i] != "ok" ? 1.0 : 0.0;
-  const double x = (*values)[i];
-  if (s.status[i] != "ok" || !std::isfinite(x)) return kNaN;
-  return judged_value(x, d);
-}
-
-// The shift interval's alpha: the rule's, kept where Student's t quantile is defined and the
-// interval means something.
-double shift_alpha(const Rule& rule) { return std::clamp(rule.alpha, 1e-12, 0.5); }
-
-// The shift of `metric` between two Monte Carlo runs, paired where they drew the same samples
-// (`paired`, same_draws); none where a run has no samples of it or a side has fewer than two
-// values (the means judge).
-std::optional<stats::Shift> sample_shift(const Run& b, const Run& n, bool paired, const std::string& metric,
-                                         const Rule& rule) {
-  if (!b.samples || !n.samples) return std::nullopt;
-  const SampleSet &sb = *b.samples, &sn = *n.samples;
-  const std::vector<double>*vb = nullptr, *vn = nullptr;
-  if (metric != "failure_rate") {
-    const auto ib = sb.metrics.find(metric), in = sn.metrics.find(metric);
-    if (ib == sb.metrics.end() || in == sn.metrics.end()) return std::nullopt;
-    vb = &ib->second;
-    vn = &in->second;
-  }
-  const double alpha = shift_alpha(rule);
-  std::vector<double> xb, xn;
-  stats::Shift shift;
-  if (paired) {
-    for (std::size_t i = 0; i < sb.status.size(); ++i) {
-      const double x = sample_value(sb, vb, i, rule.direction), y = sample_value(sn, vn, i, rule.direction);
-      if (std::isnan(x) || std::isnan(y)) continue;
-      xb.push_back(x);
-      xn.push_back(y);
-    }
-    shift = stats::paired_shift(xb, xn, alpha);
-  } else {
-    for (std::size_t i = 0; i < sb.status.size(); ++i) {
-      if (const double x = sample_value(sb, vb, i, rule.direction); !std::isnan(x)) xb.push_back(x);
-    }
-    for (std::size_t i = 0; i < sn.status.size(); ++i) {
-      if (const double y = sample_value(sn, vn, i, rule.direction); !std::isnan(y)) xn.push_back(y);
-    }
-    shift = stats::welch_shift(xb, xn, alpha);
-  }
-  if (!shift.defined()) return std::nullopt;
-  return shift;
-}
-
 // What compare() was given, for the steps that judge one pair of runs.
 struct Gate {
   const Report& base;
@@ -150,6 +80,7 @@ struct Gate {
   Scope scope;
   bool normalize;
   double cal_ratio;  // the calibration kernel's time, new / base; 0 when a report has none
+  sample_tests::Tests& tests;  // every Monte Carlo test, settled together at the end
 };
 
 // Two runs of one key, and whether their Monte Carlo samples are the same draws.
@@ -187,30 +118,7 @@ void judge_status(const Run& b, const Run& n, Comparison& c) {
                        .verdict = n.status == "ok" ? Verdict::improved : Verdict::regressed});
 }
 
-// A Monte Carlo mean: a shift counts when its interval excludes 0 (not noise) and it exceeds
-// the tolerance (not the last bits).
-void judge_shift(const std::string& id, const std::string& name, const Rule& rule, const stats::Shift& shift,
-                 Comparison& c) {
-  const double tol = std::max(rule.abs_tol, rule.rel_tol * std::abs(shift.base_mean));
-  if (std::abs(shift.diff) <= tol) return;
-  if (!shift.excludes_zero()) {
-    ++c.within_noise;
-    return;
-  }
-  const double x = shift.base_mean, y = shift.next_mean;
-  c.changes.push_back({.id = id,
-                       .metric = name,
-                       .verdict = verdict_of(rule.direction, shift.diff),  // of |x| already for abs_lower
-                       .rule = shift.paired ? AccuracyRule::paired : AccuracyRule::unpaired,
-                       .base = x,
-                       .next = y,
-                       .ratio = x != 0 ? y / x : 0.0,
-                       .ci_lo = shift.ci.lo,
-                       .ci_hi = shift.ci.hi,
-                       .ci_level = 1 - shift_alpha(rule)});
-}
-
-// One value a side: the tolerance alone. A value that vanished (a step that stopped
+// Two deterministic runs: the tolerance alone. A value that vanished (a step that stopped
 // settling) regresses whatever the direction, one that appeared improves.
 void judge_means(const std::string& id, const std::string& name, const Rule& rule, double x, double y,
                  Comparison& c) {
@@ -225,7 +133,8 @@ void judge_means(const std::string& id, const std::string& name, const Rule& rul
   c.changes.push_back({.id = id, .metric = name, .verdict = verdict, .base = x, .next = y, .ratio = x != 0 ? y / x : 0.0});
 }
 
-void judge_metric(const Pair& p, const std::string& name, const Policy& policy, Comparison& c) {
+void judge_metric(const Pair& p, const std::string& name, const Policy& policy, sample_tests::Tests& tests,
+                  Comparison& c) {
   const Rule* rule = policy.rule_for(name);
   if (!rule) {
     c.problems.push_back(p.b.id + ": metric " + name +
@@ -239,8 +148,8 @@ void judge_metric(const Pair& p, const std::string& name, const Policy& policy, 
     return;
   }
   if (bi == p.b.metrics.end() || ni == p.n.metrics.end()) return;  // new, or a status change already judged
-  if (const auto shift = sample_shift(p.b, p.n, p.paired, name, *rule)) {
-    judge_shift(p.b.id, name, *rule, *shift, c);
+  if (p.b.samples && p.n.samples) {
+    sample_tests::add(p.b, p.n, p.paired, name, *rule, tests);
     return;
   }
   judge_means(p.b.id, name, *rule, bi->second, ni->second, c);
@@ -270,14 +179,19 @@ void check_samples(const Run& r, const char* which, Comparison& c) {
 }
 
 // What the samples hold, the status, then every metric either run has, in name order.
-void judge_accuracy(const Pair& p, const Policy& policy, Comparison& c) {
+void judge_accuracy(const Pair& p, const Gate& g, Comparison& c) {
+  if (static_cast<bool>(p.b.samples) != static_cast<bool>(p.n.samples)) {
+    c.problems.push_back(p.b.id + ": a Monte Carlo run in " + (p.b.samples ? "the base" : "the new report") +
+                         ", one plant in the other: a distribution's mean is no one run's value");
+    return;
+  }
   check_samples(p.b, "base", c);
   check_samples(p.n, "new report", c);
   judge_status(p.b, p.n, c);
   std::set<std::string> names;
   for (const auto& [k, v] : p.b.metrics) names.insert(k);
   for (const auto& [k, v] : p.n.metrics) names.insert(k);
-  for (const std::string& name : names) judge_metric(p, name, policy, c);
+  for (const std::string& name : names) judge_metric(p, name, g.policy, g.tests, c);
 }
 
 // Instruction counts are exact for one binary: no statistics, a relative tolerance (the
@@ -369,7 +283,7 @@ void judge_run(const Gate& g, const Run& b, const Run& n, Comparison& c) {
   diff_params(b, n, c.param_changes);
   const Pair p{.b = b, .n = n, .paired = b.samples && n.samples && same_draws(*b.samples, *n.samples)};
   if (b.samples && n.samples) ++(p.paired ? c.paired_runs : c.unpaired_runs);
-  if (g.scope != Scope::timing && g.scope != Scope::instructions) judge_accuracy(p, g.policy, c);
+  if (g.scope != Scope::timing && g.scope != Scope::instructions) judge_accuracy(p, g, c);
   if (g.scope != Scope::accuracy) judge_speed(g, p, c);
 }
 
@@ -386,6 +300,14 @@ std::vector<Kind> regressed_kinds(const Comparison& c) {
     }
   }
   return out;
+}
+
+// The Monte Carlo changes, settled last, among the others in the base's run order.
+void in_run_order(const Report& base, std::vector<Change>& changes) {
+  std::map<std::string, std::size_t> order;
+  for (const Run& r : base.runs) order.emplace(r.id, order.size());
+  std::stable_sort(changes.begin(), changes.end(),
+                   [&](const Change& a, const Change& b) { return order.at(a.id) < order.at(b.id); });
 }
 
 }  // namespace
@@ -406,9 +328,16 @@ Policy Policy::parse(const nlohmann::json& j, const std::string& source) {
   auto fail = [&](const std::string& what) { throw std::invalid_argument(source + ": " + what); };
   if (!j.is_object()) fail("expected an object with \"rules\"");
   for (const auto& [k, v] : j.items()) {
-    if (k != "rules" && k != "replace_defaults") fail(k + ": unknown key; expected rules, replace_defaults");
+    if (k != "rules" && k != "replace_defaults" && k != "correction") {
+      fail(k + ": unknown key; expected rules, replace_defaults, correction");
+    }
   }
   Policy p;
+  if (const auto cj = j.find("correction"); cj != j.end()) {
+    if (!cj->is_string() || !stats::parse_correction(cj->get<std::string>(), p.correction)) {
+      fail("correction: expected holm, bh or none, got " + cj->dump());
+    }
+  }
   const auto& rules = j.value("rules", nlohmann::json::array());
   if (!rules.is_array()) fail("rules: expected a list");
   for (std::size_t i = 0; i < rules.size(); ++i) {
@@ -472,6 +401,8 @@ std::string_view to_string(AccuracyRule r) {
     case AccuracyRule::means: return "means";
     case AccuracyRule::paired: return "paired";
     case AccuracyRule::unpaired: return "unpaired";
+    case AccuracyRule::mcnemar_exact: return "mcnemar_exact";
+    case AccuracyRule::fisher_exact: return "fisher_exact";
   }
   return "?";
 }
@@ -523,8 +454,9 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
   if (base.runs.empty()) c.problems.push_back("the base report has no runs: nothing to gate on");
   const auto by_key = index_runs(next, "new report", c);
   index_runs(base, "base report", c);  // for its duplicates alone: the base is walked in order
+  sample_tests::Tests tests;
   const Gate g{.base = base, .next = next, .policy = policy, .scope = scope, .normalize = normalize,
-               .cal_ratio = calibration_ratio(base, next)};
+               .cal_ratio = calibration_ratio(base, next), .tests = tests};
   std::set<std::string> seen;
   for (const Run& b : base.runs) {
     const auto it = by_key.find(key_of(b));
@@ -542,6 +474,8 @@ Comparison compare(const Report& base, const Report& next, const Policy& policy,
   if (c.matched == 0 && !base.runs.empty()) {
     c.problems.push_back("no run of the new report has the id of a run of the base: reports of two suites?");
   }
+  sample_tests::settle(tests, policy.correction, c);
+  in_run_order(base, c.changes);
   return c;
 }
 
@@ -551,7 +485,8 @@ nlohmann::json to_json(const Comparison& c) {
     changes.push_back({{"id", ch.id}, {"metric", ch.metric}, {"base", ch.base}, {"new", ch.next},
                        {"ratio", ch.ratio}, {"normalized_ratio", ch.normalized_ratio}, {"p_value", ch.p_value},
                        {"verdict", to_string(ch.verdict)}, {"kind", to_string(ch.kind)}, {"rule", to_string(ch.rule)}});
-    if (ch.rule != AccuracyRule::means) {
+    if (ch.rule != AccuracyRule::means) changes.back()["p_adjusted"] = ch.p_adjusted;
+    if (ch.rule == AccuracyRule::paired || ch.rule == AccuracyRule::unpaired) {
       changes.back()["ci"] = {ch.ci_lo, ch.ci_hi};
       changes.back()["ci_level"] = ch.ci_level;
     }
@@ -564,7 +499,8 @@ nlohmann::json to_json(const Comparison& c) {
           {"added", c.added}, {"timed_on_other_hosts", c.timed_on_other_hosts}, {"problems", c.problems},
           {"regressed", c.regressed()}, {"alarms", c.alarms()},
           {"monte_carlo", {{"paired_runs", c.paired_runs}, {"unpaired_runs", c.unpaired_runs},
-                           {"within_noise", c.within_noise}}}};
+                           {"within_noise", c.within_noise}, {"too_few_values", c.too_few_values},
+                           {"tests", c.tests_by_rule}, {"correction", to_string(c.correction)}}}};
 }
 
 }  // namespace ctrlbench::report

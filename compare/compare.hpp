@@ -12,6 +12,7 @@
 /// its mean's shift excludes 0 and the shift exceeds the tolerance, the interval paired when
 /// both reports drew the same samples and Welch's otherwise (core/stats/shift.hpp).
 
+#include <map>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -19,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/stats/multiplicity.hpp"
 #include "metrics/metric_table.hpp"
 #include "results/report.hpp"
 
@@ -37,6 +39,9 @@ struct Rule {
 
 struct Policy {
   std::vector<Rule> rules;  ///< first match wins
+  /// How the Monte Carlo tests of one compare are corrected together ("correction": "holm",
+  /// "bh" or "none" in a policy file; `compare --correction` overrides).
+  stats::Correction correction = stats::Correction::holm;
   /// The built-in policy: the timing rule, then one rule per metric of the metric table
   /// (metrics/metric_table.cpp). A metric no rule matches is a failure, not a pass.
   static Policy builtin();
@@ -52,9 +57,12 @@ enum class Verdict { regressed, improved, changed };
 /// Which test judged a change: the accuracy tolerance, the wall-time statistical test, or the
 /// instruction counts' tolerance. A regression's alarm names it.
 enum class Kind { accuracy, wall_time, instructions };
-/// Which rule judged an accuracy change: `means` (one value a side: the tolerance alone),
-/// `paired` or `unpaired` (Monte Carlo: the interval of the shift, then the tolerance).
-enum class AccuracyRule { means, paired, unpaired };
+/// Which rule judged an accuracy change: `means` (two deterministic runs: the tolerance alone);
+/// Monte Carlo (compare/sample_tests.hpp): `paired` or `unpaired` (the t test of the mean's
+/// shift, paired on the same draws, else Welch's), `mcnemar_exact` or `fisher_exact` (a share
+/// of samples: failed, or with a value), each then corrected with the others and held to the
+/// tolerance.
+enum class AccuracyRule { means, paired, unpaired, mcnemar_exact, fisher_exact };
 
 /// The words the outputs give them ("regressed", "wall_time", "paired", ...): the JSON, the
 /// text and the alarms all spell them through these.
@@ -71,8 +79,9 @@ struct Change {
   AccuracyRule rule = AccuracyRule::means;
   double base = 0, next = 0, ratio = 0;
   double normalized_ratio = 0;  ///< timing: ratio / (calibration ratio), 0 when unknown
-  double p_value = 1;           ///< timing
-  double ci_lo = 0, ci_hi = 0;  ///< paired, unpaired: the interval of next − base
+  double p_value = 1;           ///< timing, Monte Carlo: the test's own p
+  double p_adjusted = 1;        ///< Monte Carlo: after the correction (Comparison::correction)
+  double ci_lo = 0, ci_hi = 0;  ///< paired, unpaired: the (uncorrected) interval of next − base
   double ci_level = 0;          ///< its level, 1 − alpha
 };
 
@@ -97,9 +106,14 @@ struct Comparison {
   /// duplicate runs, a metric of the base missing from the new report, a metric no rule
   /// covers, no run matched at all. Each fails the gate, as does a missing run.
   std::vector<std::string> problems;
-  /// Monte Carlo runs matched with samples on both sides, by the interval that judged them,
-  /// and the shifts beyond tolerance whose interval held 0 (noise, not listed as changes).
-  std::size_t paired_runs = 0, unpaired_runs = 0, within_noise = 0;
+  /// Monte Carlo runs matched with samples on both sides (paired: the same draws), the
+  /// changes beyond tolerance that no test rejected after the correction (noise, not listed),
+  /// and the metrics of a pair with too few values a side for a value test.
+  std::size_t paired_runs = 0, unpaired_runs = 0, within_noise = 0, too_few_values = 0;
+  /// Every Monte Carlo test made, by its rule's word (to_string(AccuracyRule)), and the
+  /// correction that judged them together.
+  std::map<std::string, std::size_t> tests_by_rule;
+  stats::Correction correction = stats::Correction::holm;
   bool regressed() const;
   /// The kinds (Change::kind, as to_string words them) with a regression, and "problems" for
   /// what could not be judged; empty when nothing regressed.

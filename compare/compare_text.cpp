@@ -5,6 +5,7 @@
 #include <string>
 
 #include "compare/compare.hpp"
+#include "core/stats/statistics.hpp"
 
 namespace ctrlbench::report {
 namespace {
@@ -65,23 +66,54 @@ void write_param_changes(std::ostream& os, const Comparison& c, bool md) {
   os << "\n";
 }
 
-void write_monte_carlo_note(std::ostream& os, const Comparison& c, bool md) {
-  if (c.paired_runs + c.unpaired_runs == 0) return;
-  os << (md ? "*" : "")
-     << "Monte Carlo runs: accuracy judged by the interval of each mean's shift (a change: the interval excludes 0 "
-        "and the shift exceeds the tolerance), paired on the same draws for "
-     << c.paired_runs << " run(s), unpaired (Welch) for " << c.unpaired_runs << "; " << c.within_noise
-     << " shift(s) beyond tolerance were within the noise." << (md ? "*" : "") << "\n\n";
+// The words of a Monte Carlo rule and of a correction, for a reader.
+std::string rule_words(const std::string& rule) {
+  if (rule == to_string(AccuracyRule::paired)) return "paired t";
+  if (rule == to_string(AccuracyRule::unpaired)) return "Welch t";
+  if (rule == to_string(AccuracyRule::mcnemar_exact)) return "McNemar exact";
+  if (rule == to_string(AccuracyRule::fisher_exact)) return "Fisher exact";
+  return rule;
 }
 
-// A change's verdict; that of a Monte Carlo mean says which interval judged it.
+std::string correction_words(stats::Correction c) {
+  switch (c) {
+    case stats::Correction::holm: return "Holm's step-down correction (family-wise error at most the rule's alpha)";
+    case stats::Correction::benjamini_hochberg: return "Benjamini-Hochberg (false discovery rate at most the rule's alpha)";
+    case stats::Correction::none: return "no correction (each test at its rule's alpha alone)";
+  }
+  return "?";
+}
+
+// What judged the Monte Carlo runs, truthfully counted: every test by its rule, the correction
+// over all of them, and what was too small to test.
+void write_monte_carlo_note(std::ostream& os, const Comparison& c, bool md) {
+  if (c.paired_runs + c.unpaired_runs == 0) return;
+  std::size_t total = 0;
+  std::string by_rule;
+  for (const auto& [rule, count] : c.tests_by_rule) {
+    total += count;
+    by_rule.append(by_rule.empty() ? "" : ", ").append(std::to_string(count)).append(" ").append(rule_words(rule));
+  }
+  os << (md ? "*" : "") << "Monte Carlo runs: " << c.paired_runs << " paired on the same draws, " << c.unpaired_runs
+     << " unpaired. " << total << " test(s)" << (by_rule.empty() ? "" : " (" + by_rule + ")") << ", judged together by "
+     << correction_words(c.correction) << "; a change must also exceed its tolerance. " << c.within_noise
+     << " change(s) beyond tolerance were not significant. " << c.too_few_values << " metric(s) had fewer than "
+     << stats::kMinIntervalN << " values a side: no value test (the share of samples with a value was tested)."
+     << (md ? "*" : "") << "\n\n";
+}
+
+// A change's verdict; that of a Monte Carlo test names the test, its p before and after the
+// correction, and a t test's interval.
 std::string verdict_text(const Change& ch) {
   std::string verdict(to_string(ch.verdict));
-  if (ch.rule != AccuracyRule::means) {
-    verdict += " (" + std::string(to_string(ch.rule)) + " " + number("%.4g", 100 * ch.ci_level) +
-               " % CI of the shift [" + number("%.4g", ch.ci_lo) + ", " + number("%.4g", ch.ci_hi) + "])";
+  if (ch.rule == AccuracyRule::means) return verdict;
+  verdict.append(" (").append(rule_words(std::string(to_string(ch.rule)))).append(", p ");
+  verdict.append(number("%.3g", ch.p_value)).append(", corrected ").append(number("%.3g", ch.p_adjusted));
+  if (ch.rule == AccuracyRule::paired || ch.rule == AccuracyRule::unpaired) {
+    verdict.append("; ").append(number("%.4g", 100 * ch.ci_level)).append(" % CI of the shift [");
+    verdict.append(number("%.4g", ch.ci_lo)).append(", ").append(number("%.4g", ch.ci_hi)).append("]");
   }
-  return verdict;
+  return verdict.append(")");
 }
 
 std::string change_row(const Change& ch, bool md) {

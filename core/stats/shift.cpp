@@ -1,5 +1,6 @@
 #include "core/stats/shift.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -41,6 +42,14 @@ Interval t_interval(double diff, double se, double df, double alpha) {
   return {diff - t * se, diff + t * se};
 }
 
+// Two-sided p of t = diff / se with `df` degrees of freedom.
+double t_p_value(double diff, double se, double df) {
+  if (!std::isfinite(se)) return kNaN;
+  if (se == 0) return diff == 0 ? 1.0 : 0.0;
+  const double t = std::abs(diff) / se;
+  return std::min(1.0, 2 * boost::math::cdf(boost::math::complement(boost::math::students_t(df), t)));
+}
+
 }  // namespace
 
 Shift paired_shift(std::span<const double> base, std::span<const double> next, double alpha) {
@@ -57,6 +66,7 @@ Shift paired_shift(std::span<const double> base, std::span<const double> next, d
   s.diff = m.mean;
   const double n = static_cast<double>(d.size());
   s.ci = t_interval(m.mean, std::sqrt(m.var / n), n - 1, alpha);
+  s.p_value = t_p_value(m.mean, std::sqrt(m.var / n), n - 1);
   return s;
 }
 
@@ -74,6 +84,7 @@ Shift welch_shift(std::span<const double> base, std::span<const double> next, do
   const double df = (vb + vx) * (vb + vx) /
                     (vb * vb / static_cast<double>(base.size() - 1) + vx * vx / static_cast<double>(next.size() - 1));
   s.ci = t_interval(s.diff, std::sqrt(vb + vx), df, alpha);
+  s.p_value = t_p_value(s.diff, std::sqrt(vb + vx), df);
   return s;
 }
 

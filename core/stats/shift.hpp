@@ -13,6 +13,7 @@
 ///    half-widths, not their sum: two intervals that overlap can still show a real shift.
 
 #include <cstddef>
+#include <limits>
 #include <span>
 
 #include "core/stats/statistics.hpp"
@@ -25,6 +26,9 @@ struct Shift {
   double base_mean = 0, next_mean = 0;
   double diff = 0;  ///< next − base
   Interval ci;      ///< of `diff`; NaN bounds when fewer than 2 samples on a side
+  /// Two-sided p of the t test of diff = 0 (the interval's own test: p < alpha exactly when
+  /// `ci` excludes 0); NaN where `ci` is. A zero standard error gives 0 for a nonzero diff.
+  double p_value = std::numeric_limits<double>::quiet_NaN();
   bool defined() const { return ci.lo == ci.lo && ci.hi == ci.hi; }  // not NaN
   bool excludes_zero() const { return defined() && (ci.lo > 0 || ci.hi < 0); }
 };

@@ -1,5 +1,5 @@
-// compare on Monte Carlo runs: a shift counts when its interval excludes 0 and it exceeds the
-// tolerance; the interval is paired on the same draws, else Welch's. The intervals' coverage
+// compare on Monte Carlo runs: a shift counts when its test rejects (after the correction over
+// every test) and it exceeds the tolerance; the test is paired on the same draws, else Welch's. The intervals' coverage
 // is checked against known distributions.
 #include <cmath>
 #include <sstream>
@@ -117,11 +117,13 @@ TEST(CompareMonteCarlo, TheSameSamplesAreNoChange) {
 
 TEST(CompareMonteCarlo, FailuresAreJudgedSampleBySample) {
   const Spread d;
-  // 30 of 200 samples diverge in the new report: the failure rate's paired interval excludes 0.
+  // 30 of 200 samples diverge in the new report, none the other way: McNemar's exact p is
+  // 2·2^-30 on the same draws.
   const Comparison c = judge(mc_report(d.base, 7), mc_report(d.base, 7, 30));
   const Change* ch = change_of(c, "failure_rate");
   ASSERT_NE(ch, nullptr);
-  EXPECT_EQ(ch->rule, AccuracyRule::paired);
+  EXPECT_EQ(ch->rule, AccuracyRule::mcnemar_exact);
+  EXPECT_NEAR(ch->p_value, 2 * std::ldexp(1.0, -30), 1e-22);
   EXPECT_EQ(ch->verdict, Verdict::regressed);
   EXPECT_DOUBLE_EQ(ch->next - ch->base, 0.15);
   // The rmse of the samples that stayed ok is that of the same plants: no change.
@@ -145,11 +147,16 @@ TEST(CompareMonteCarlo, TheOutputSaysWhichRuleJudged) {
   const Comparison c = judge(mc_report(d.base, 7), mc_report(d.next, 7));
   std::ostringstream text;
   write_text(text, c, false);
-  EXPECT_THAT(text.str(), HasSubstr("paired on the same draws for 1 run(s), unpaired (Welch) for 0"));
-  EXPECT_THAT(text.str(), HasSubstr("regressed (paired 99.9 % CI of the shift ["));
+  // Two tests were made (the values' paired t, the failures' McNemar) and the header says so.
+  EXPECT_THAT(text.str(), HasSubstr("1 paired on the same draws, 0 unpaired. 2 test(s) (1 McNemar exact, 1 paired t)"));
+  EXPECT_THAT(text.str(), HasSubstr("judged together by Holm's step-down correction"));
+  EXPECT_THAT(text.str(), HasSubstr("regressed (paired t, p "));
+  EXPECT_THAT(text.str(), HasSubstr("; 99.9 % CI of the shift ["));
   const nlohmann::json j = to_json(c);
   EXPECT_EQ(j["changes"][0]["rule"], "paired");
   EXPECT_EQ(j["monte_carlo"]["paired_runs"], 1);
+  EXPECT_EQ(j["monte_carlo"]["tests"]["paired"], 1);
+  EXPECT_EQ(j["monte_carlo"]["correction"], "holm");
 }
 
 // Over repeated experiments with a known shift, a (1 − alpha) interval holds it in about
