@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <boost/math/distributions/normal.hpp>
 #include <boost/random/mersenne_twister.hpp>
 #include <boost/random/uniform_int_distribution.hpp>
 
@@ -24,6 +25,60 @@ double at_position(std::span<const double> v, const std::uint32_t* c, std::size_
     if (seen > k) return v[j];
   }
   return v.back();
+}
+
+// The value at position `k` of sorted `v` with its element `i` left out.
+double without(std::span<const double> v, std::size_t i, std::size_t k) { return k < i ? v[k] : v[k + 1]; }
+
+// The median of sorted `v` (n ≥ 2) without element `i`: the jackknife value of the median.
+double median_without(std::span<const double> v, std::size_t i) {
+  const std::size_t m = v.size() - 1;
+  const double lo = without(v, i, (m - 1) / 2);
+  return m % 2 ? lo : 0.5 * (lo + without(v, i, m / 2));
+}
+
+// The BCa interval (Efron 1987; Efron & Tibshirani 1993, ch. 14.3) at 95 % from the sorted
+// bootstrap replicates of a statistic, its value on the data, and its jackknife values. The
+// bias correction z0 is the normal quantile of the share of replicates below the estimate
+// (ties count half; clamped within half a replicate of 0 and 1), the acceleration a the
+// jackknife's skewness: a = Σ d³ / (6 (Σ d²)^1.5), d = mean − θ(i). The bounds are the
+// replicates' quantiles at Φ(z0 + (z0 + z) / (1 − a (z0 + z))) for z = ±1.96. With z0 = a = 0
+// this is the percentile interval; otherwise it follows a skewed statistic's own asymmetry,
+// and its coverage error is O(1/n) against the percentile's O(1/√n).
+Interval bca(std::span<const double> replicates, double estimate, std::span<const double> jackknife) {
+  const boost::math::normal unit;
+  const double b = static_cast<double>(replicates.size());
+  const auto below = std::lower_bound(replicates.begin(), replicates.end(), estimate) - replicates.begin();
+  const auto not_above = std::upper_bound(replicates.begin(), replicates.end(), estimate) - replicates.begin();
+  const double share = std::clamp((static_cast<double>(below) + static_cast<double>(not_above)) / (2 * b),
+                                  0.5 / b, 1 - 0.5 / b);
+  const double z0 = boost::math::quantile(unit, share);
+  double mean = 0;
+  for (const double t : jackknife) mean += t;
+  mean /= static_cast<double>(jackknife.size());
+  double d2 = 0, d3 = 0;
+  for (const double t : jackknife) {
+    const double d = mean - t;
+    d2 += d * d;
+    d3 += d * d * d;
+  }
+  const double a = d2 > 0 ? d3 / (6 * std::pow(d2, 1.5)) : 0.0;
+  auto level = [&](double z) {
+    const double w = z0 + z, den = 1 - a * w;  // den ≤ 0 only for |a| beyond any data's jackknife
+    return den > 0 ? boost::math::cdf(unit, z0 + w / den) : (w > 0 ? 1.0 : 0.0);
+  };
+  const double z = boost::math::quantile(unit, 0.975);
+  return {quantile_sorted(replicates, level(-z)), quantile_sorted(replicates, level(z))};
+}
+
+// The jackknife values of the mean: (Σx − x_i) / (n − 1).
+std::vector<double> jackknife_means(std::span<const double> v) {
+  double sum = 0;
+  for (const double x : v) sum += x;
+  std::vector<double> out;
+  out.reserve(v.size());
+  for (const double x : v) out.push_back((sum - x) / static_cast<double>(v.size() - 1));
+  return out;
 }
 
 }  // namespace
@@ -71,8 +126,13 @@ Bootstrap::Ci Bootstrap::ci(std::span<const double> values) {
   }
   std::sort(means.begin(), means.end());
   std::sort(medians.begin(), medians.end());
-  return {{quantile_sorted(means, 0.025), quantile_sorted(means, 0.975)},
-          {quantile_sorted(medians, 0.025), quantile_sorted(medians, 0.975)}};
+  if (n < 2) return {{means.front(), means.back()}, {medians.front(), medians.back()}};
+  std::vector<double> jack_medians(n);
+  for (std::size_t i = 0; i < n; ++i) jack_medians[i] = median_without(v, i);
+  double sum = 0;
+  for (const double x : values) sum += x;  // in the given order: the estimate is the report's mean
+  return {bca(means, sum / static_cast<double>(n), jackknife_means(v)),
+          bca(medians, quantile_sorted(v, 0.5), jack_medians)};
 }
 
 Interval Bootstrap::mean_ci(std::span<const double> values) {
@@ -87,7 +147,10 @@ Interval Bootstrap::mean_ci(std::span<const double> values) {
     means[r] = sum / static_cast<double>(n);
   }
   std::sort(means.begin(), means.end());
-  return {quantile_sorted(means, 0.025), quantile_sorted(means, 0.975)};
+  if (n < 2) return {means.front(), means.back()};
+  double sum = 0;
+  for (const double x : values) sum += x;
+  return bca(means, sum / static_cast<double>(n), jackknife_means(values));
 }
 
 Summary summarize(std::span<const double> values, bool worst_is_max, Bootstrap& bootstrap) {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// The statistics of a Monte Carlo verdict: quantiles, percentile-bootstrap confidence
-/// intervals of the mean and the median with a fixed seed (Efron & Tibshirani 1993, ch. 13),
+/// The statistics of a Monte Carlo verdict: quantiles, bias-corrected and accelerated (BCa)
+/// bootstrap confidence intervals of the mean and the median with a fixed seed (Efron &
+/// Tibshirani 1993, ch. 14),
 /// and paired differences with win rates. Deterministic: the same values give the same
 /// bits, whatever the thread or the machine (Boost.Random's distributions).
 
@@ -20,8 +21,8 @@ inline constexpr std::size_t kBootstrapResamples = 2000;
 /// The fixed seed of every bootstrap: a report's intervals are reproducible bit for bit.
 inline constexpr std::uint64_t kBootstrapSeed = 20140512;
 
-/// The fewest values an interval is given from. Below it a percentile bootstrap is no 95 %
-/// interval (n = 1 gives one of zero width): the bounds are NaN, a view says "n too small",
+/// The fewest values an interval is given from. Below it a bootstrap is no 95 % interval
+/// (n = 1 gives one of zero width): the bounds are NaN, a view says "n too small",
 /// and no difference is called significant.
 inline constexpr std::size_t kMinIntervalN = 10;
 
@@ -33,7 +34,10 @@ struct Interval {
   double lo = 0, hi = 0;
 };
 
-/// Percentile-bootstrap 95 % intervals of the mean and of the median. The resamples of n
+/// BCa bootstrap 95 % intervals of the mean and of the median: the percentile interval
+/// corrected for the bootstrap distribution's bias and for the statistic's skewness (the
+/// jackknife's acceleration), which holds its level at small n for skewed metrics (an
+/// overshoot, a settling time) where the percentile interval undercovers. The resamples of n
 /// values depend only on (seed, n): drawn once per n and reused for every metric of that size,
 /// which makes a report's thousands of intervals cheap and each one reproducible on its own.
 class Bootstrap {

@@ -1,1 +1,1 @@
-ctrlbench_test(results_tests report_test.cpp monte_carlo_stats_test.cpp)
+ctrlbench_test(results_tests report_test.cpp monte_carlo_stats_test.cpp bootstrap_coverage_test.cpp)
