@@ -27,7 +27,13 @@ constexpr std::uint64_t name_key(std::string_view name) noexcept {
 }
 
 /// What a stream is for: the plant draw and the sensor noise never share numbers.
-enum class StreamKind : std::uint64_t { plant_draw = 1, sensor_noise = 2, bootstrap = 3, tuning_start = 4 };
+enum class StreamKind : std::uint64_t {
+  plant_draw = 1,
+  sensor_noise = 2,
+  bootstrap = 3,
+  tuning_start = 4,
+  training_plants = 5,  ///< the uncertainty seed of the plants a tuning trains on
+};
 
 /// The seed of the stream (kind, seed, a, b): each part chained through mix64, so (1, 2) and
 /// (2, 1) are different streams.

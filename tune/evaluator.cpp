@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/exception_text.hpp"
+#include "core/stats/statistics.hpp"
 #include "core/worker_pool.hpp"
 #include "metrics/loop_health.hpp"
 #include "sim/simulate.hpp"
@@ -27,7 +28,7 @@ CaseOutcome run_case(const Suite& s, const Registries& reg, const ComponentSpec&
     SimConfig sim;
     sim.dt_s = s.sim.dt_s;
     sim.duration_s = s.sim.duration_s;
-    sim.seed = c.seed;
+    sim.seed = c.noise_seed;
     // One trace row: the metrics see every step, nothing else is kept.
     sim.decimation = static_cast<int>(std::clamp<long long>(c.steps, 1, 1'000'000'000));
     MetricsAccumulator metrics(metrics_config(*reference, sim.dt_s, c.steps));
@@ -41,6 +42,35 @@ CaseOutcome run_case(const Suite& s, const Registries& reg, const ComponentSpec&
     out.why = "error: " + current_exception_text();
   }
   return out;
+}
+
+// A constraint over the ok cases with its metric: each case's violation, sorted, in units of
+// the bound ((v − bound)/|bound| for an upper bound; a value that is not finite counts as 1),
+// and the worst value.
+struct Held {
+  std::vector<double> violations;
+  double worst = NAN;
+};
+
+Held held(const Constraint& c, const std::vector<CaseOutcome>& outcomes) {
+  const double norm = c.bound != 0 ? std::abs(c.bound) : 1.0;
+  Held h;
+  double worst = c.upper ? -INFINITY : INFINITY;
+  for (const auto& o : outcomes) {
+    if (!o.ok) continue;  // the status constraint holds it
+    const auto it = o.metrics.find(c.metric);
+    if (it == o.metrics.end()) continue;
+    const double v = it->second;
+    if (!std::isfinite(v)) {
+      h.violations.push_back(1.0);
+      continue;
+    }
+    h.violations.push_back((c.upper ? v - c.bound : c.bound - v) / norm);
+    worst = c.upper ? std::max(worst, v) : std::min(worst, v);
+  }
+  std::sort(h.violations.begin(), h.violations.end());
+  if (std::isfinite(worst)) h.worst = worst;
+  return h;
 }
 
 }  // namespace
@@ -104,26 +134,10 @@ Evaluation Evaluator::operator()(const nlohmann::json& params) const {
     e.cost += t.weight * sum / static_cast<double>(n);
   }
   for (const Constraint& c : block_.constraints) {
-    const double norm = c.bound != 0 ? std::abs(c.bound) : 1.0;
-    double g = -INFINITY, worst = c.upper ? -INFINITY : INFINITY;
-    for (const auto& o : outcomes) {
-      if (!o.ok) continue;  // the status constraint holds it
-      const auto it = o.metrics.find(c.metric);
-      if (it == o.metrics.end()) continue;
-      const double v = it->second;
-      if (!std::isfinite(v)) {
-        g = std::max(g, 1.0);
-        continue;
-      }
-      g = std::max(g, (c.upper ? v - c.bound : c.bound - v) / norm);
-      worst = c.upper ? std::max(worst, v) : std::min(worst, v);
-    }
-    if (g == -INFINITY) {  // no ok case has it: nothing to hold the candidate to
-      if (e.failed == 0) e.missing.push_back(c.metric);
-      g = 0;
-    }
-    e.g.push_back(g);
-    e.worst.push_back(std::isfinite(worst) ? worst : NAN);
+    const Held h = held(c, outcomes);
+    if (h.violations.empty() && e.failed == 0) e.missing.push_back(c.metric);  // nothing holds the candidate
+    e.g.push_back(h.violations.empty() ? 0.0 : stats::quantile_sorted(h.violations, c.quantile));
+    e.worst.push_back(h.worst);
   }
   e.g.push_back(kFailedCaseViolation * static_cast<double>(e.failed) / static_cast<double>(cases_.size()));
   return e;

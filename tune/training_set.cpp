@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bench/montecarlo/uncertainty.hpp"
 #include "sim/simulate.hpp"
 
 namespace ctrlbench::tune {
@@ -23,6 +24,27 @@ double reference_range(const Reference& ref, double dt_s, long long steps) {
     hi = std::max(hi, r);
   }
   return hi > lo ? hi - lo : 0.0;
+}
+
+// `c` on its nominal plant, or once per drawn training plant: plant k of every case and every
+// controller is the same draw (Uncertainty's streams keyed by the training seed and k), with
+// the noise of sample k.
+void add_plants(const Suite& s, const Registries& reg, const TuningBlock& b, TrainingCase c,
+                std::vector<TrainingCase>& out) {
+  if (b.drawn_plants == 0) {
+    out.push_back(std::move(c));
+    return;
+  }
+  Uncertainty training = *s.uncertainty;
+  training.seed = b.plants_seed;
+  const ParamSpecs& specs = reg.plants.get(s.plants[c.plant].name).specs;
+  for (std::size_t k = 0; k < b.drawn_plants; ++k) {
+    TrainingCase drawn = c;
+    for (const auto& [name, value] : draw_plant(training, specs, c.plant_params, k)) drawn.plant_params[name] = value;
+    drawn.noise_seed = noise_seed(training, c.seed, k);
+    drawn.id += "/plant " + std::to_string(k);
+    out.push_back(std::move(drawn));
+  }
 }
 
 }  // namespace
@@ -64,12 +86,12 @@ std::vector<TrainingCase> training_cases(const Suite& s, const Registries& reg, 
       c.id += std::to_string(seed);
       c.plant = t.plant;
       c.reference = t.reference;
-      c.seed = seed;
+      c.seed = c.noise_seed = seed;
       c.plant_params = pp;
       c.reference_params = rp;
       c.steps = steps;
       c.reference_range_m = range;
-      out.push_back(std::move(c));
+      add_plants(s, reg, b, std::move(c), out);
     }
   }
   if (out.empty()) {

@@ -1,7 +1,9 @@
 #pragma once
 /// @file
 /// The cases a controller is tuned on: the suite's cases of that controller, on the training
-/// references and plants, once per training seed. Held-out seeds never appear here.
+/// references and plants, once per training seed, and where the block draws plants
+/// (TuningBlock::drawn_plants) once per drawn plant in place of the nominal one. Held-out
+/// seeds and the suite's own uncertainty draws never appear here.
 
 #include <cstdint>
 #include <string>
@@ -17,7 +19,8 @@ struct TrainingCase {
   std::string id;  ///< controller/plant/reference/seed, as a run names it
   std::size_t plant = 0, reference = 0;
   std::uint64_t seed = 0;
-  nlohmann::json plant_params, reference_params;  ///< resolved as a run resolves them
+  std::uint64_t noise_seed = 0;  ///< the sensor noise's: the seed, or a drawn plant's noise_seed()
+  nlohmann::json plant_params, reference_params;  ///< resolved as a run resolves them, drawn ones set
   long long steps = 0;
   double reference_range_m = 0.0;  ///< peak to peak of r over the evaluation window
 };

@@ -103,6 +103,10 @@ nlohmann::json tuned_suite_json(const Suite& s, const TuningBlock& b, const std:
   nlohmann::json seeds = nlohmann::json::array();
   for (const auto seed : b.train_seeds) seeds.push_back(seed);
   out["tuning"]["train"]["seeds"] = std::move(seeds);
+  if (s.uncertainty) {  // the training plants, so that a retune draws them again
+    out["tuning"]["train"]["drawn_plants"] = b.drawn_plants;
+    out["tuning"]["train"]["plants_seed"] = b.plants_seed;
+  }
   nlohmann::json holdout = nlohmann::json::array();
   for (const auto seed : b.holdout_seeds) holdout.push_back(seed);
   out["tuning"]["holdout"]["seeds"] = holdout;

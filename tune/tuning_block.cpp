@@ -1,9 +1,12 @@
 #include "tune/tuning_block.hpp"
 
+#include "core/stream_key.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
+#include "core/stream_key.hpp"
 #include "metrics/metric_table.hpp"
 
 namespace ctrlbench::tune {
@@ -160,16 +163,24 @@ void parse_constraints(const nlohmann::json& j, TuningBlock& b, const Reader& in
       continue;
     }
     in.metric(metric, path);
-    in.only(c, {"max", "min"}, path);
-    if (c.empty()) in.fail(path, "expected {\"max\": ...} and/or {\"min\": ...}");
+    in.only(c, {"max", "min", "quantile"}, path);
+    if (!c.contains("max") && !c.contains("min")) in.fail(path, "expected {\"max\": ...} and/or {\"min\": ...}");
+    double q = 1.0;
+    if (c.contains("quantile")) {
+      q = in.number(c.at("quantile"), path + ".quantile");
+      if (!(q >= 0.5 && q <= 1)) {
+        in.fail(path + ".quantile", "= " + format_value(q) + " must lie in [0.5, 1] (the share of training cases "
+                                                             "the bound holds on; 1: every one)");
+      }
+    }
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
     if (c.contains("min")) {
       lo = in.number(c.at("min"), path + ".min");
-      b.constraints.push_back({metric, false, lo});
+      b.constraints.push_back({metric, false, lo, q});
     }
     if (c.contains("max")) {
       hi = in.number(c.at("max"), path + ".max");
-      b.constraints.push_back({metric, true, hi});
+      b.constraints.push_back({metric, true, hi, q});
     }
     if (lo > hi) in.fail(path, "min = " + format_value(lo) + " > max = " + format_value(hi));
   }
@@ -212,6 +223,40 @@ Axis parse_axis(const std::string& name, const nlohmann::json& j, const ParamSpe
   return a;
 }
 
+// How many plants to train on, drawn from the suite's uncertainty, and with which seed.
+void parse_drawn_plants(const Suite& suite, const nlohmann::json& t, TuningBlock& b, const Reader& in) {
+  b.drawn_plants = suite.uncertainty ? 8 : 0;
+  if (t.contains("drawn_plants")) {
+    const auto& v = t.at("drawn_plants");
+    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 256) {
+      in.fail("tuning.train.drawn_plants", "expected an integer in [0, 256] (0: the nominal plants), got " +
+                                               Reader::kind(v));
+    }
+    b.drawn_plants = v.get<std::size_t>();
+    if (b.drawn_plants > 0 && !suite.uncertainty) {
+      in.fail("tuning.train.drawn_plants", "= " + std::to_string(b.drawn_plants) +
+                                               ", but the suite has no uncertainty block to draw plants from");
+    }
+  }
+  if (!suite.uncertainty) {
+    if (t.contains("plants_seed")) in.fail("tuning.train.plants_seed", "the suite has no uncertainty block");
+    return;
+  }
+  b.plants_seed = stream_seed(StreamKind::training_plants, suite.uncertainty->seed, 0);
+  if (t.contains("plants_seed")) {
+    const auto& v = t.at("plants_seed");
+    if (!(v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0))) {
+      in.fail("tuning.train.plants_seed", "expected a non-negative integer, got " + Reader::kind(v));
+    }
+    b.plants_seed = v.get<std::uint64_t>();
+  }
+  if (b.plants_seed == suite.uncertainty->seed) {
+    in.fail("tuning.train.plants_seed", "= " + std::to_string(b.plants_seed) +
+                                            " is the suite's uncertainty.seed: the held-out Monte Carlo run would "
+                                            "judge the tuned controllers on the very plants they were trained on");
+  }
+}
+
 void parse_controllers(const Suite& suite, const Registries& reg, TuningBlock& b, const Reader& in) {
   const auto& list = suite.as_given.at("controllers");
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -240,7 +285,12 @@ void parse_controllers(const Suite& suite, const Registries& reg, TuningBlock& b
 
 }  // namespace
 
-std::string Constraint::name() const { return metric + (upper ? " <= " : " >= ") + format_value(bound); }
+std::string Constraint::name() const {
+  std::string out = metric;
+  out.append(upper ? " <= " : " >= ").append(format_value(bound));
+  if (quantile < 1) out.append(" (p").append(format_value(100 * (upper ? quantile : 1 - quantile))).append(")");
+  return out;
+}
 
 const std::vector<Stage>& known_stages() {
   static const std::vector<Stage> stages = {
@@ -278,7 +328,7 @@ TuningBlock parse_tuning(const Suite& suite, const Registries& reg, const nlohma
   for (std::size_t i = 0; i < suite.plants.size(); ++i) b.train_plants.push_back(i);
   if (j.contains("train")) {
     const auto& t = j.at("train");
-    in.only(t, {"seeds", "references", "plants", "full"}, "tuning.train");
+    in.only(t, {"seeds", "references", "plants", "full", "drawn_plants", "plants_seed"}, "tuning.train");
     if (t.contains("seeds")) b.train_seeds = in.seeds(t.at("seeds"), "tuning.train.seeds");
     if (t.contains("references")) b.train_references = in.entries(t.at("references"), suite.references, "tuning.train.references");
     if (t.contains("plants")) b.train_plants = in.entries(t.at("plants"), suite.plants, "tuning.train.plants");
@@ -287,6 +337,7 @@ TuningBlock parse_tuning(const Suite& suite, const Registries& reg, const nlohma
       b.train_full = t.at("full").get<bool>();
     }
   }
+  parse_drawn_plants(suite, j.value("train", nlohmann::json::object()), b, in);
   b.holdout_seeds = suite.sim.seeds;
   if (j.contains("holdout")) {
     in.only(j.at("holdout"), {"seeds"}, "tuning.holdout");

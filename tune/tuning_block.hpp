@@ -28,11 +28,14 @@ struct CostTerm {
   double scale = 1.0;               ///< otherwise divide by this
 };
 
-/// metric ≤ bound (`upper`) or metric ≥ bound, on every training case that has the metric.
+/// metric ≤ bound (`upper`) or metric ≥ bound, on the share `quantile` of the training cases
+/// that have the metric: 1 (the default) on every one, the worst; 0.9 on nine in ten (for an
+/// upper bound the p90 of the metric, for a lower bound its p10).
 struct Constraint {
   std::string metric;
   bool upper = true;
   double bound = 0.0;
+  double quantile = 1.0;
   /// "overshoot_pct <= 5"
   std::string name() const;
 };
@@ -71,6 +74,13 @@ struct TuningBlock {
   std::vector<std::size_t> train_references;  ///< into Suite::references; default: all
   std::vector<std::size_t> train_plants;      ///< into Suite::plants; default: all
   bool train_full = false;                   ///< false: the entries' `shortened` params apply
+  /// Plants drawn from the suite's uncertainty block to train on, each in place of the nominal
+  /// one (default 8 where the suite has the block, else 0: the nominal plants). The same
+  /// plants for every candidate and every controller (common random numbers), drawn with
+  /// `plants_seed`, never the suite's own uncertainty seed: the Monte Carlo run that judges
+  /// the tuned suite draws other plants, with other noise.
+  std::size_t drawn_plants = 0;
+  std::uint64_t plants_seed = 0;
   std::vector<std::uint64_t> holdout_seeds;  ///< default: the suite's seeds; never trained on
   std::vector<TunedController> controllers;
   nlohmann::json as_given;  ///< the block as read, for the tuned suite

@@ -1,0 +1,145 @@
+// Tuning over the uncertainty: where a suite has an uncertainty block the training cases run
+// on plants drawn from it, the same draws for every candidate and controller (common random
+// numbers) and never those the judging Monte Carlo run draws; a constraint holds on its
+// declared share of them, checked against the training cases simulated directly.
+#include <algorithm>
+#include <set>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "bench/builtins.hpp"
+#include "core/stats/statistics.hpp"
+#include "metrics/metrics.hpp"
+#include "sim/simulate.hpp"
+#include "tune/evaluator.hpp"
+
+namespace ctrlbench::tune {
+namespace {
+
+using ::testing::HasSubstr;
+
+// A PD loop on ẍ = −ẋ − x + b·u (b = 100 nominal) through a two-sample delay, b drawn within
+// ±50 %: its step overshoots by 60–80 %, differently on every plant.
+nlohmann::json suite_json() {
+  return nlohmann::json::parse(R"({
+    "name": "pd_drawn",
+    "controllers": [{"name": "pid", "label": "pd", "params": {"kp": 1, "ki": 0, "kd": 0.01, "derivative_filter_hz": 200},
+                     "tune": {"kp": {"min": 0.01, "max": 1e4, "scale": "log"}}},
+                    {"name": "pid", "label": "pd2", "params": {"kp": 2, "ki": 0, "kd": 0.01, "derivative_filter_hz": 200}}],
+    "plants": [{"name": "linear2", "params": {"a1": 1, "a0": 1, "b": 100, "delay_samples": 2}}],
+    "references": [{"name": "step", "label": "step", "params": {"amplitude_m": 1e-3, "duration_s": 1}}],
+    "sim": {"dt_s": 1e-3, "seeds": [5]},
+    "uncertainty": {"samples": 50, "seed": 7, "plant": {"b": {"uniform_rel": [0.5, 1.5]}}},
+    "tuning": {"cost": {"ise": {"weight": 1, "scale": 1e-9}}, "constraints": {"overshoot_pct": {"max": 0}},
+               "train": {"seeds": [0]}, "holdout": {"seeds": [5]}}
+  })");
+}
+
+std::string error_of(const nlohmann::json& j) {
+  const Registries reg = builtin_registries();
+  try {
+    parse_tuning(parse_suite(j, "t.json", reg), reg);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(TrainingPlants, AreDrawsCommonToEveryControllerAndNotTheJudgingRunsOwn) {
+  const Registries reg = builtin_registries();
+  const Suite s = parse_suite(suite_json(), "t.json", reg);
+  const TuningBlock b = parse_tuning(s, reg);
+  EXPECT_EQ(b.drawn_plants, 8u);  // the default where the suite has an uncertainty block
+  const auto pd = training_cases(s, reg, b, 0), pd2 = training_cases(s, reg, b, 1);
+  ASSERT_EQ(pd.size(), 8u);
+  ASSERT_EQ(pd2.size(), 8u);
+  std::set<double> gains;
+  for (std::size_t k = 0; k < pd.size(); ++k) {
+    EXPECT_EQ(pd[k].plant_params, pd2[k].plant_params) << k;
+    EXPECT_EQ(pd[k].noise_seed, pd2[k].noise_seed) << k;
+    EXPECT_NE(pd[k].noise_seed, pd[k].seed);
+    const double gain = pd[k].plant_params.at("b").get<double>();
+    EXPECT_GE(gain, 50.0);
+    EXPECT_LE(gain, 150.0);
+    gains.insert(gain);
+  }
+  EXPECT_EQ(gains.size(), 8u);
+  // The suite's own Monte Carlo run draws with uncertainty.seed: other plants.
+  const ParamSpecs& specs = reg.plants.get("linear2").specs;
+  for (std::size_t i = 0; i < s.uncertainty->samples; ++i) {
+    for (const auto& [name, value] : draw_plant(*s.uncertainty, specs, pd[0].plant_params, i)) {
+      EXPECT_EQ(gains.count(value), 0u) << "sample " << i << " " << name;
+    }
+  }
+}
+
+TEST(TrainingPlants, NoneDrawnIsTheNominalPlantAndMistakesNameTheirField) {
+  const Registries reg = builtin_registries();
+  nlohmann::json j = suite_json();
+  j["tuning"]["train"]["drawn_plants"] = 0;
+  const Suite s = parse_suite(j, "t.json", reg);
+  const auto cases = training_cases(s, reg, parse_tuning(s, reg), 0);
+  ASSERT_EQ(cases.size(), 1u);
+  EXPECT_EQ(cases[0].plant_params.at("b"), 100);
+  EXPECT_EQ(cases[0].noise_seed, cases[0].seed);
+
+  nlohmann::json none = suite_json();
+  none.erase("uncertainty");
+  none["tuning"]["train"]["drawn_plants"] = 4;
+  EXPECT_THAT(error_of(none), HasSubstr("tuning.train.drawn_plants: = 4, but the suite has no uncertainty block"));
+  nlohmann::json same = suite_json();
+  same["tuning"]["train"]["plants_seed"] = 7;
+  EXPECT_THAT(error_of(same), HasSubstr("tuning.train.plants_seed: = 7 is the suite's uncertainty.seed"));
+  nlohmann::json many = suite_json();
+  many["tuning"]["train"]["drawn_plants"] = 257;
+  EXPECT_THAT(error_of(many), HasSubstr("tuning.train.drawn_plants: expected an integer in [0, 256]"));
+  nlohmann::json q = suite_json();
+  q["tuning"]["constraints"]["overshoot_pct"]["quantile"] = 0.3;
+  EXPECT_THAT(error_of(q), HasSubstr("tuning.constraints.overshoot_pct.quantile: = 0.3 must lie in [0.5, 1]"));
+}
+
+// Each training case simulated here directly, with its drawn plant and its noise seed.
+std::vector<double> overshoots(const Registries& reg, const Suite& s, const std::vector<TrainingCase>& cases) {
+  std::vector<double> out;
+  for (const TrainingCase& c : cases) {
+    auto plant = reg.plants.create("linear2", c.plant_params);
+    auto controller = reg.controllers.create("pid", s.as_given["controllers"][0]["params"]);
+    auto reference = reg.references.create("step", c.reference_params);
+    SimConfig sim;
+    sim.dt_s = s.sim.dt_s;
+    sim.seed = c.noise_seed;
+    sim.decimation = 1000;
+    MetricsAccumulator m(metrics_config(*reference, sim.dt_s, step_count(sim, *reference)));
+    simulate(*plant, *controller, *reference, sim, &m);
+    out.push_back(m.finish().at("overshoot_pct"));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(TrainingPlants, AConstraintHoldsOnItsDeclaredShareOfThePlants) {
+  const Registries reg = builtin_registries();
+  std::vector<double> g;
+  std::vector<double> direct;
+  for (const double q : {1.0, 0.9, 0.5}) {
+    nlohmann::json j = suite_json();
+    j["tuning"]["constraints"]["overshoot_pct"]["quantile"] = q;
+    const Suite s = parse_suite(j, "t.json", reg);
+    const TuningBlock b = parse_tuning(s, reg);
+    const Evaluator evaluate(s, reg, b, 0, 2);
+    const Evaluation e = evaluate(nlohmann::json::object());
+    if (direct.empty()) direct = overshoots(reg, s, evaluate.cases());
+    // A bound of 0 makes the constraint's value the metric itself (units of |bound| = 1).
+    EXPECT_DOUBLE_EQ(e.g[0], stats::quantile_sorted(direct, q)) << q;
+    EXPECT_DOUBLE_EQ(e.worst[0], direct.back());
+    g.push_back(e.g[0]);
+  }
+  EXPECT_EQ(g[0], direct.back());  // 1: the worst plant
+  EXPECT_GT(g[0], g[1]);
+  EXPECT_GT(g[1], g[2]);
+  EXPECT_GT(direct.back() - direct.front(), 1.0);  // the plants differ by more than a percent point
+}
+
+}  // namespace
+}  // namespace ctrlbench::tune
