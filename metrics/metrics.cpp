@@ -23,6 +23,20 @@ double rms_about_mean(double sum, double sum2, double n) {
 }
 }
 
+void MetricsAccumulator::Spread::add(double e) noexcept {
+  if (n == 0) e0 = e;
+  min = n ? std::min(min, e) : e;
+  max = n ? std::max(max, e) : e;
+  const double d = e - e0;
+  de += d;
+  de2 += d * d;
+  ++n;
+}
+
+double MetricsAccumulator::Spread::rms() const noexcept {
+  return n ? rms_about_mean(de, de2, static_cast<double>(n)) : kNaN;
+}
+
 MetricsConfig metrics_config(const Reference& reference, double dt_s, long long rows) {
   MetricsConfig c;
   c.dt_s = dt_s;
@@ -54,7 +68,10 @@ MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : c_(config)
   if (c_.frf) frf_.assign(c_.frf->segments.size(), FrfSums{});
   if (c_.hold) {
     const double end = static_cast<double>(c_.rows) * c_.dt_s;
-    hold_from_ = c_.hold->t_start + 0.5 * std::max(0.0, end - c_.hold->t_start);
+    const double length = std::max(0.0, end - c_.hold->t_start);
+    hold_from_ = hold_q3_from_ = c_.hold->t_start + 0.5 * length;
+    hold_q2_from_ = c_.hold->t_start + 0.25 * length;
+    hold_q4_from_ = c_.hold->t_start + 0.75 * length;
   }
   if (c_.scan && c_.scan->half_period > 0) {
     inv_half_ = 1.0 / c_.scan->half_period;
@@ -179,14 +196,10 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
   }
   if (c_.scan) add_scan(t, e);
   if (c_.frf) add_frf(t, r, y);
-  if (c_.hold && t >= hold_from_) {
-    if (hold_n_ == 0) hold_e0_ = e;
-    hold_min_ = hold_n_ ? std::min(hold_min_, e) : e;
-    hold_max_ = hold_n_ ? std::max(hold_max_, e) : e;
-    const double de = e - hold_e0_;
-    hold_de_ += de;
-    hold_de2_ += de * de;
-    ++hold_n_;
+  if (c_.hold && t >= hold_q2_from_) {
+    if (t >= hold_from_) hold_.add(e);
+    if (t < hold_q3_from_) hold_q2_.add(e);
+    if (t >= hold_q4_from_) hold_q4_.add(e);
   }
   if (c_.staircase) {
     const StaircaseShape& s = *c_.staircase;
@@ -262,8 +275,10 @@ Metrics MetricsAccumulator::finish() const {
     m["scan_max_abs_error_m"] = scan_n_ ? scan_max_ : kNaN;
   }
   if (c_.hold) {
-    m["hold_noise_rms_m"] = hold_n_ ? rms_about_mean(hold_de_, hold_de2_, static_cast<double>(hold_n_)) : kNaN;
-    m["hold_noise_pp_m"] = hold_n_ ? hold_max_ - hold_min_ : kNaN;
+    m["hold_noise_rms_m"] = hold_.rms();
+    m["hold_noise_pp_m"] = hold_.n ? hold_.max - hold_.min : kNaN;
+    const double early = hold_q2_.rms(), late = hold_q4_.rms();
+    m["hold_growth"] = early > 0 ? late / early : kNaN;
   }
   if (c_.frf) {
     // −3 dB: the first frequency whose gain falls below 1/√2, interpolated on log f between

@@ -84,12 +84,20 @@ class MetricsAccumulator {
   double scan_end_ = 0, inv_half_ = 0;
   long long scan_n_ = 0;
   double scan_e2_ = 0, scan_max_ = 0;
-  // Hold: e over its settled window, the second half of the hold (the first half may still
-  // carry a slow approach's tail, which is not noise), summed shifted by the window's first e
-  // so that the mean's removal does not cancel digits.
-  double hold_from_ = 0;  // s
-  long long hold_n_ = 0;
-  double hold_e0_ = 0, hold_de_ = 0, hold_de2_ = 0, hold_min_ = 0, hold_max_ = 0;
+  // e over a window of a hold, summed shifted by the window's first e so that the mean's
+  // removal does not cancel digits.
+  struct Spread {
+    long long n = 0;
+    double e0 = 0, de = 0, de2 = 0, min = 0, max = 0;
+    void add(double e) noexcept;
+    double rms() const noexcept;  // about the mean; NaN without a row
+  };
+  // Hold: its noise over the settled window, the second half of the hold (the first half may
+  // still carry a slow approach's tail, which is not noise); and its growth, the spread over
+  // the last quarter against that over the second: a loop past its stability limit grows
+  // from the sensor noise, a stable one holds its spread.
+  double hold_from_ = 0, hold_q2_from_ = 0, hold_q3_from_ = 0, hold_q4_from_ = 0;  // s
+  Spread hold_, hold_q2_, hold_q4_;
   // Control effort about the operating point: u shifted by the window's first u.
   double u0_ = 0, sum_du_ = 0, sum_du2_ = 0;
   // Frequency response: the normal equations' sums of the sine fit per segment, sized at

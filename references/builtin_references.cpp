@@ -85,6 +85,12 @@ void register_builtin_references(ReferenceRegistry& registry) {
                               ParamSpec::number("f_min_hz", 10.0, "Hz", Range::positive(), "lowest frequency"),
                               ParamSpec::number("f_max_hz", 1000.0, "Hz", Range::positive(), "highest frequency"),
                               ParamSpec::integer("points", 10, Range::closed(1, 1000), "frequencies, log-spaced"),
+                              ParamSpec::number("band_f_min_hz", 0.0, "Hz", Range::non_negative(),
+                                                "a band of evenly spaced extra frequencies from here (around "
+                                                "a resonance, where a log grid misses the peak)"),
+                              ParamSpec::number("band_f_max_hz", 0.0, "Hz", Range::non_negative(), "to here"),
+                              ParamSpec::integer("band_points", 0, Range::closed(0, 1000),
+                                                 "frequencies in the band (0: none)"),
                               ParamSpec::number("settle_periods", 3.0, "", Range::non_negative(),
                                                 "periods left to settle at each frequency"),
                               ParamSpec::number("settle_min_s", 0.0, "s", Range::non_negative(),
@@ -92,9 +98,11 @@ void register_builtin_references(ReferenceRegistry& registry) {
                               ParamSpec::integer("measure_periods", 2, Range::closed(1, 1e6),
                                                  "whole periods measured at each frequency")}),
                 [](const ParamValues& p) {
+                  const SteppedSineGrid grid{p.number("f_min_hz"), p.number("f_max_hz"),
+                                             static_cast<int>(p.integer("points")), p.number("band_f_min_hz"),
+                                             p.number("band_f_max_hz"), static_cast<int>(p.integer("band_points"))};
                   return approached(std::make_unique<SteppedSineReference>(
-                                        p.number("peak_to_peak_m"), p.number("offset_m"), p.number("f_min_hz"),
-                                        p.number("f_max_hz"), static_cast<int>(p.integer("points")),
+                                        p.number("peak_to_peak_m"), p.number("offset_m"), grid,
                                         p.number("settle_periods"), p.number("settle_min_s"),
                                         static_cast<int>(p.integer("measure_periods"))),
                                     p);

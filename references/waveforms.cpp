@@ -111,22 +111,39 @@ RefPoint TriangleReference::at(double t) const noexcept {
   return {offset_ - 2.0 * pp_ + 2.0 * pp_ * p, slope, 0.0};
 }
 
-SteppedSineReference::SteppedSineReference(double peak_to_peak, double offset, double f_min, double f_max,
-                                           int points, double settle_periods, double settle_min_s,
-                                           int measure_periods)
+std::vector<double> SteppedSineGrid::frequencies() const {
+  std::vector<double> f;
+  for (int i = 0; i < points; ++i) {
+    f.push_back(points == 1 ? f_min : f_min * std::pow(f_max / f_min, static_cast<double>(i) / (points - 1)));
+  }
+  for (int i = 0; i < band_points; ++i) {
+    const double x = band_points == 1 ? band_min : band_min + (band_max - band_min) * i / (band_points - 1);
+    const bool on_grid = std::any_of(f.begin(), f.begin() + points, [&](double g) { return std::abs(g - x) <= 1e-9 * g; });
+    if (!on_grid) f.push_back(x);
+  }
+  std::sort(f.begin(), f.end());
+  return f;
+}
+
+SteppedSineReference::SteppedSineReference(double peak_to_peak, double offset, const SteppedSineGrid& grid,
+                                           double settle_periods, double settle_min_s, int measure_periods)
     : half_(peak_to_peak / 2) {
   require_in("stepped_sine.peak_to_peak_m", peak_to_peak, Range::positive(), "m");
   require_in("stepped_sine.offset_m", offset, Range::any(), "m");
-  require_in("stepped_sine.f_min_hz", f_min, Range::positive(), "Hz");
-  require_in("stepped_sine.f_max_hz", f_max, Range::at_least(f_min), "Hz");
-  require_in("stepped_sine.points", points, Range::closed(1, 1000));
+  require_in("stepped_sine.f_min_hz", grid.f_min, Range::positive(), "Hz");
+  require_in("stepped_sine.f_max_hz", grid.f_max, Range::at_least(grid.f_min), "Hz");
+  require_in("stepped_sine.points", grid.points, Range::closed(1, 1000));
+  require_in("stepped_sine.band_points", grid.band_points, Range::closed(0, 1000));
+  if (grid.band_points > 0) {
+    require_in("stepped_sine.band_f_min_hz", grid.band_min, Range::positive(), "Hz");
+    require_in("stepped_sine.band_f_max_hz", grid.band_max, Range::at_least(grid.band_min), "Hz");
+  }
   require_in("stepped_sine.settle_periods", settle_periods, Range::non_negative());
   require_in("stepped_sine.settle_min_s", settle_min_s, Range::non_negative(), "s");
   require_in("stepped_sine.measure_periods", measure_periods, Range::closed(1, 1e6));
   shape_.offset = offset;
   double t = 0.0;
-  for (int i = 0; i < points; ++i) {
-    const double f = points == 1 ? f_min : f_min * std::pow(f_max / f_min, static_cast<double>(i) / (points - 1));
+  for (const double f : grid.frequencies()) {
     const double settle = std::ceil(std::max(settle_periods, settle_min_s * f) - 1e-9);
     FrfSegment seg;
     seg.f_hz = f;

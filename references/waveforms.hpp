@@ -83,14 +83,28 @@ class TriangleReference final : public Reference {
   double pp_, f_, offset_, periods_;
 };
 
-/// Stepped sine for a frequency response: `points` frequencies log-spaced from f_min to
-/// f_max, each a sine of `peak_to_peak` about `offset` that starts at phase 0 and lasts whole
-/// periods: ceil(max(settle_periods, settle_min_s·f)) to settle, then `measure_periods` to
-/// measure. r is continuous (every segment begins and ends at the offset); ṙ jumps.
+/// The frequencies of a stepped sine: `points` log-spaced from f_min to f_max, and where
+/// `band_points` > 0 that many more evenly spaced from band_min to band_max. A lightly damped
+/// closed-loop resonance is a few hertz wide; a log grid of 14 points from 5 Hz to 2 kHz has
+/// its neighbours 50 % apart and reads −0.4 dB where the peak is 27 dB. The band puts points
+/// where the loop's gain changes fast (around the plant's mode), so that the peak is measured.
+struct SteppedSineGrid {
+  double f_min = 10, f_max = 1000;
+  int points = 10;
+  double band_min = 0, band_max = 0;
+  int band_points = 0;
+  /// The frequencies, ascending, those of the band that fall within 1e-9 of a grid point left out.
+  std::vector<double> frequencies() const;
+};
+
+/// Stepped sine for a frequency response at the frequencies of `grid`, each a sine of
+/// `peak_to_peak` about `offset` that starts at phase 0 and lasts whole periods:
+/// ceil(max(settle_periods, settle_min_s·f)) to settle, then `measure_periods` to measure. r
+/// is continuous (every segment begins and ends at the offset); ṙ jumps.
 class SteppedSineReference final : public Reference {
  public:
-  SteppedSineReference(double peak_to_peak, double offset, double f_min, double f_max, int points,
-                       double settle_periods, double settle_min_s, int measure_periods);
+  SteppedSineReference(double peak_to_peak, double offset, const SteppedSineGrid& grid, double settle_periods,
+                       double settle_min_s, int measure_periods);
   RefPoint at(double t) const noexcept override;
   double duration() const noexcept override { return shape_.segments.back().t_end; }
   std::optional<FrfShape> frf_shape() const override { return shape_; }

@@ -78,7 +78,7 @@ TEST(FrequencyResponse, SteppedSineMatchesTheClosedLoopTransferFunction) {
 }
 
 TEST(FrequencyResponse, SegmentsAreWholePeriodsAfterTheirSettle) {
-  const SteppedSineReference s(1e-6, 5e-6, 10.0, 1000.0, 3, 2.0, 0.05, 4);
+  const SteppedSineReference s(1e-6, 5e-6, SteppedSineGrid{10.0, 1000.0, 3}, 2.0, 0.05, 4);
   const FrfShape shape = *s.frf_shape();
   ASSERT_EQ(shape.segments.size(), 3u);
   EXPECT_DOUBLE_EQ(shape.segments[1].f_hz, 100.0);
