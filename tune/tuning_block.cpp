@@ -123,7 +123,15 @@ void parse_counts(const nlohmann::json& j, TuningBlock& b, const Reader& in) {
     }
     b.starts = v.get<std::size_t>();
   }
-  if (b.budget == 1) b.starts = 1;  // every start would evaluate the same single candidate
+  if (b.budget == 1 && b.starts > 1) {
+    // Every start would evaluate the same single candidate: the entry's own values.
+    if (j.contains("starts")) {
+      in.fail("tuning.starts", "= " + std::to_string(b.starts) + " with tuning.budget = 1: every start would "
+                               "evaluate the same single candidate (the entry's own values); give starts 1 or a "
+                               "larger budget");
+    }
+    b.starts = 1;
+  }
 }
 
 void parse_cost(const nlohmann::json& j, TuningBlock& b, const Reader& in) {

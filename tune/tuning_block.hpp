@@ -65,7 +65,7 @@ struct TuningBlock {
   std::vector<Constraint> constraints;  ///< besides "status": "ok", which always holds
   long long budget = 400;               ///< training-set evaluations per start of a controller
   /// Independent optimizer runs per controller, each with the whole budget (multi_start.hpp);
-  /// one when the budget is 1, whose only candidate is the entry's own values.
+  /// one when the budget is 1, whose only candidate is the entry's own values (more, given, is an error).
   std::size_t starts = 3;
   std::string algorithm = "isres+cobyla";
   std::vector<Stage> stages;

@@ -95,6 +95,10 @@ TEST(TuningBlock, EveryMistakeNamesItsField) {
   EXPECT_THAT(with("/tuning/algorithm", "isres+bobyqa"),
               AllOf(HasSubstr("tuning.algorithm"), HasSubstr("unknown algorithm \"bobyqa\""), HasSubstr("LN_COBYLA")));
   EXPECT_THAT(with("/tuning/budget", 0), HasSubstr("tuning.budget: expected an integer in [1, 1000000]"));
+  nlohmann::json one = suite_json();
+  one["tuning"]["budget"] = 1;
+  one["tuning"]["starts"] = 3;  // said, not silently overridden
+  EXPECT_THAT(error_of(one), HasSubstr("tuning.starts: = 3 with tuning.budget = 1: every start would evaluate the same"));
   EXPECT_THAT(with("/tuning/cost/rmse_m/weight", -1), HasSubstr("tuning.cost.rmse_m.weight: = -1 must be > 0"));
   EXPECT_THAT(with("/tuning/cost/rmse_m/scale", "ref"), HasSubstr("tuning.cost.rmse_m.scale: expected \"reference\""));
   EXPECT_THAT(with("/tuning/train/references", {"s2"}), AllOf(HasSubstr("tuning.train.references[0]"), HasSubstr("known: s1, sine")));
