@@ -205,6 +205,34 @@ TEST(Tune, AConstraintThatExcludesTheUnconstrainedOptimumHolds) {
             m.at("overshoot_pct"));
 }
 
+// A budget of 1 evaluates the entry's own gains only (kp = 1, kd = 0.01): its RMS error v is
+// known from a direct simulation, so each bound's feasibility is known either way. A "min"
+// holds at or above its bound and a "max" at or below it; a bound on the wrong side fails.
+TEST(Tune, AMinAndAMaxConstraintHoldExactlyOnTheirSideOfAKnownValue) {
+  const Registries reg = builtin_registries();
+  const double v = pd_metrics(reg, 1.0, 0.01).at("rmse_m");
+  ASSERT_GT(v, 0.0);
+  struct Bound {
+    const char* kind;
+    double bound;
+    bool feasible;
+  };
+  for (const Bound& b : {Bound{"min", 0.9 * v, true}, Bound{"min", 1.1 * v, false}, Bound{"max", 1.1 * v, true},
+                         Bound{"max", 0.9 * v, false}}) {
+    Counter counter;
+    const TuneResult r = tune(pd_suite(1, {{"rmse_m", {{b.kind, b.bound}}}}), reg, 1, counter);
+    const ControllerOutcome& o = r.controllers.at(0);
+    EXPECT_EQ(counter.evaluations, 1);
+    EXPECT_EQ(o.feasible(), b.feasible) << "rmse_m " << b.kind << " " << b.bound << ", value " << v;
+    const Evaluation& e = o.result.initial.eval;
+    ASSERT_EQ(e.worst.size(), 1u);
+    EXPECT_NEAR(e.worst[0], v, 1e-12 * v);
+    EXPECT_EQ(e.g[0] <= 0, b.feasible);
+    // The constraint's value is its margin over |bound|: 0.1/0.9 or 0.1/1.1 either way.
+    EXPECT_NEAR(std::abs(e.g[0]), std::abs(v - b.bound) / b.bound, 1e-9);
+  }
+}
+
 TEST(Tune, AnInfeasibleProblemEndsWithItsLeastViolatingCandidateAndKeepsTheEntrysParams) {
   const Registries reg = builtin_registries();
   Counter counter;
