@@ -186,6 +186,42 @@ TEST(MonteCarloPairs, IdenticalControllersTieAndAKnownAdvantageWinsWithACiExclud
   EXPECT_GE(w.ci.hi, w.mean_diff);
 }
 
+// A closed loop that reads its sensor, with sensor noise on: two entries of one PID see the
+// same drawn plant and the same noise in every sample (common random numbers), so every
+// sample's metrics are bit-identical and every pair of every metric is a tie. The noise does
+// reach the loop: without it the errors differ.
+TEST(MonteCarloPairs, IdenticalControllersUnderSensorNoiseTieInEverySample) {
+  nlohmann::json j = nlohmann::json::parse(R"({"name": "crn",
+    "controllers": [
+      {"name": "pid", "label": "one", "params": {"kp": 1, "ki": 0, "kd": 0.01, "derivative_filter_hz": 200}},
+      {"name": "pid", "label": "same", "params": {"kp": 1, "ki": 0, "kd": 0.01, "derivative_filter_hz": 200}}],
+    "plants": [{"name": "linear2", "params": {"a1": 1, "a0": 1, "b": 100, "noise_std_m": 1e-5}}],
+    "references": [{"name": "step", "label": "step", "params": {"amplitude_m": 1e-3, "duration_s": 0.3}}],
+    "sim": {"dt_s": 1e-3},
+    "uncertainty": {"samples": 12, "seed": 4, "plant": {"b": {"uniform_rel": [0.8, 1.2]}}}})");
+  const report::Report r = run(j, 2);
+  const report::SampleSet& a = *find(r, "one/linear2/step").samples;
+  const report::SampleSet& b = *find(r, "same/linear2/step").samples;
+  EXPECT_EQ(report::to_json(a).at("metrics"), report::to_json(b).at("metrics"));
+  ASSERT_EQ(r.pairs.size(), 1u);
+  ASSERT_FALSE(r.pairs[0].metrics.empty());
+  for (const auto& [metric, p] : r.pairs[0].metrics) {
+    EXPECT_EQ(p.ties, p.n_pairs) << metric;
+    EXPECT_EQ(p.a_wins + p.b_wins, 0u) << metric;
+    if (p.n > 0) {
+      EXPECT_EQ(p.mean_diff, 0.0) << metric;
+    }
+  }
+  const stats::Paired& rmse = r.pairs[0].metrics.at("rmse_m");
+  EXPECT_EQ(rmse.n_pairs, 12u);
+  EXPECT_EQ(report::to_json(r.pairs[0]).at("metrics").at("rmse_m").at("a_win_rate"), 0.0);
+  j["plants"][0]["params"]["noise_std_m"] = 0.0;
+  const report::SampleSet& quiet = *find(run(j, 2), "one/linear2/step").samples;
+  for (std::size_t i = 0; i < 12; ++i) {
+    EXPECT_NE(quiet.metrics.at("rmse_m")[i], a.metrics.at("rmse_m")[i]) << "sample " << i << ": the noise did not reach the loop";
+  }
+}
+
 // e_ss = b·u/a0 − 1 mm with b uniform on [1e5, 3e5]: the mean is 2e5/a0 − 1 mm = 1 mm. Over 200 suites of 50
 // samples (uncertainty seeds 0..199), the 95 % interval of the mean should cover it in about
 // 190; the band is the binomial's central 99.9 % for p = 0.95 widened by the percentile
