@@ -2,6 +2,7 @@
 // that are reproducible and behave as intervals, and the samples' JSON round trip.
 #include <cmath>
 
+#include <boost/math/special_functions/erf.hpp>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -60,6 +61,55 @@ TEST(Paired, CountsWinsByTheMetricsDirection) {
   const stats::Paired higher = stats::paired(a, b, false, boot);
   EXPECT_EQ(higher.a_wins, 1u);
   EXPECT_EQ(higher.b_wins, 2u);
+}
+
+// The win rate is a's wins over every pair, ties included in the denominator: 1 win, 1 loss
+// and 3 ties is a rate of 1/5, not 1/2. Samples that tie throughout win nothing either way.
+TEST(Paired, AWinRateCountsTiesInItsDenominator) {
+  stats::Bootstrap boot;
+  report::PairVerdict v;
+  v.a = "a/p/r";
+  v.b = "b/p/r";
+  v.metrics["rmse_m"] = stats::paired(std::vector<double>{1, 2, 3, 4, 5}, std::vector<double>{2, 2, 3, 3, 5}, true, boot);
+  const std::vector<double> same{4, 1, 3, 3, 2};
+  v.metrics["ise"] = stats::paired(same, same, true, boot);
+  const stats::Paired& mixed = v.metrics.at("rmse_m");
+  EXPECT_EQ(mixed.a_wins, 1u);
+  EXPECT_EQ(mixed.b_wins, 1u);
+  EXPECT_EQ(mixed.ties, 3u);
+  EXPECT_EQ(mixed.n_pairs, 5u);
+  const nlohmann::json j = report::to_json(v).at("metrics");
+  EXPECT_DOUBLE_EQ(j.at("rmse_m").at("a_win_rate").get<double>(), 0.2);
+  const stats::Paired& tied = v.metrics.at("ise");
+  EXPECT_EQ(tied.ties, 5u);
+  EXPECT_EQ(tied.a_wins + tied.b_wins, 0u);
+  EXPECT_EQ(tied.mean_diff, 0.0);
+  EXPECT_FALSE(tied.excludes_zero());
+  EXPECT_EQ(j.at("ise").at("a_win_rate").get<double>(), 0.0);
+}
+
+// On a large sample the percentile bootstrap of the mean is the normal approximation: each
+// half-width (not only their sum) is 1.96 s/√n, the 95 % level's quantile, and the median's is
+// √(π/2) times that for normal data (its asymptotic variance, π σ²/2n). The sample is the
+// normal quantiles at (i − 0.5)/n: symmetric about 0 and with s within 0.1 % of 1. The
+// tolerance is about three times the Monte Carlo error of 2000 resamples' 2.5 % quantile.
+TEST(Bootstrap, EachHalfWidthIsTheNormalApproximationsAtTheStatedLevel) {
+  constexpr std::size_t n = 4000;
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n; ++i) {
+    v.push_back(std::sqrt(2.0) * boost::math::erf_inv(2.0 * ((static_cast<double>(i) + 0.5) / n) - 1.0));
+  }
+  double var = 0;
+  for (double x : v) var += x * x / (n - 1);
+  const double se = std::sqrt(var / n), half = 1.959964 * se;
+  stats::Bootstrap boot;
+  const stats::Summary s = stats::summarize(v, true, boot);
+  EXPECT_NEAR(s.mean, 0.0, 1e-12);
+  EXPECT_NEAR(s.mean - s.mean_ci.lo, half, 0.1 * half);
+  EXPECT_NEAR(s.mean_ci.hi - s.mean, half, 0.1 * half);
+  const double median_half = std::sqrt(std::acos(-1.0) / 2) * half;
+  EXPECT_NEAR(s.median - s.median_ci.lo, median_half, 0.15 * median_half);
+  EXPECT_NEAR(s.median_ci.hi - s.median, median_half, 0.15 * median_half);
 }
 
 report::Report with_samples() {
