@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -7,6 +8,7 @@
 
 #include "bench/builtins.hpp"
 #include "controllers/open_loop.hpp"
+#include "metrics/loop_health.hpp"
 #include "references/waveforms.hpp"
 #include "sim/simulate.hpp"
 
@@ -115,6 +117,30 @@ TEST(Simulate, SaturationCountsTheCommandAtALimitNotOnlyTheActuatorsCut) {
     MetricsAccumulator acc(metrics_config(ref, sim.dt_s, step_count(sim, ref)));
     simulate(*plant, *input, ref, sim, &acc);
     EXPECT_EQ(acc.finish().at("saturation_fraction"), want) << volts << " V";
+  }
+}
+
+TEST(Simulate, SaturationCountsTheSlewLimitsCutFarInsideTheVoltageLimits) {
+  // 0.95 V from rest through 0.1 V a step (1e5 V/s at 1 us): the applied voltage ramps
+  // 0.1, 0.2, ..., 0.9 and reaches 0.95 at the tenth step, so 9 of the 100 steps are cut, all
+  // by the slew limit (the voltage limits are ±10 V). At 1e3 V/s every step is cut, and the
+  // run's status says so.
+  const Registries reg = builtin_registries();
+  for (const auto& [slew, want] : {std::pair{1e5, 0.09}, std::pair{1e3, 1.0}}) {
+    auto plant = reg.plants.create("li2014", {{"u_min_v", -10.0}, {"u_max_v", 10.0}, {"slew_v_per_s", slew}});
+    auto input = constant_input(0.95);
+    const StepReference ref(0.0, 0.0, 0.0, 1e-4);
+    SimConfig sim;
+    sim.dt_s = 1e-6;
+    MetricsAccumulator acc(metrics_config(ref, sim.dt_s, step_count(sim, ref)));
+    const Trace tr = simulate(*plant, *input, ref, sim, &acc);
+    ASSERT_EQ(tr.size(), 100u);
+    const auto cut = std::count_if(tr.u.begin(), tr.u.end(), [](double u) { return u != 0.95; });
+    EXPECT_EQ(static_cast<double>(cut) / 100.0, want) << slew << " V/s";
+    EXPECT_LT(*std::max_element(tr.u.begin(), tr.u.end()), 10.0);
+    const Metrics m = acc.finish();
+    EXPECT_DOUBLE_EQ(m.at("saturation_fraction"), want) << slew << " V/s";
+    EXPECT_EQ(run_status(false, "", m, 1.0).status, want > 0.5 ? "saturated" : "ok") << slew << " V/s";
   }
 }
 
