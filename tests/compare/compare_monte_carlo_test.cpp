@@ -12,6 +12,7 @@
 #include "../common/ok_run.hpp"
 #include "compare/compare.hpp"
 #include "core/stats/shift.hpp"
+#include "metrics/metric_table.hpp"
 #include "print_verdicts.hpp"
 
 namespace ctrlbench::report {
@@ -30,19 +31,24 @@ std::vector<double> plus(std::vector<double> a, const std::vector<double>& b) {
 
 // One Monte Carlo run of `rmse` per sample, drawn with uncertainty seed `seed` (the drawn k
 // follows the seed, as a real draw would), `failed` of its first samples diverged.
-Report mc_report(const std::vector<double>& rmse, std::uint64_t seed, std::size_t failed = 0) {
+Report mc_report_of(const std::string& metric, const std::vector<double>& values, std::uint64_t seed,
+                    std::size_t failed = 0) {
   Run r = testing::ok_run("pid");
   SampleSet s;
   s.seed = seed;
-  s.status.assign(rmse.size(), "ok");
+  s.status.assign(values.size(), "ok");
   for (std::size_t i = 0; i < failed; ++i) s.status[i] = "diverged";
-  s.drawn["k"] = normal(rmse.size(), 1.0, 0.05, seed);
-  s.metrics["rmse_m"] = rmse;
+  s.drawn["k"] = normal(values.size(), 1.0, 0.05, seed);
+  s.metrics[metric] = values;
   r.samples = s;
   Report out;
   out.runs.push_back(r);
   summarize_samples(out);
   return out;
+}
+
+Report mc_report(const std::vector<double>& rmse, std::uint64_t seed, std::size_t failed = 0) {
+  return mc_report_of("rmse_m", rmse, seed, failed);
 }
 
 Comparison judge(const Report& a, const Report& b) { return compare(a, b, Policy::builtin(), Scope::accuracy, false); }
@@ -157,6 +163,59 @@ TEST(CompareMonteCarlo, TheOutputSaysWhichRuleJudged) {
   EXPECT_EQ(j["monte_carlo"]["paired_runs"], 1);
   EXPECT_EQ(j["monte_carlo"]["tests"]["paired"], 1);
   EXPECT_EQ(j["monte_carlo"]["correction"], "holm");
+}
+
+// Which way is better, stated here apart from the metric table: more bandwidth, more settled
+// stairs and more time within half a stair are better; a signed error is better nearer 0; the
+// count of stairs run must not move; where |e| peaked is information; every other metric is
+// an error, a time, an effort or a count of trouble, better lower.
+Direction expected_direction(std::string_view metric) {
+  if (metric == "bandwidth_hz" || metric == "stairs_settled" || metric == "within_half_stair_fraction") {
+    return Direction::higher;
+  }
+  if (metric == "error_at_max_m" || metric == "steady_state_error_m") return Direction::abs_lower;
+  if (metric == "stairs") return Direction::two_sided;
+  if (metric == "time_at_max_s") return Direction::informational;
+  return Direction::lower;
+}
+
+// Every metric of the table, in a Monte Carlo compare of paired samples: a 20 % move the worse
+// way is a regression and the better way an improvement (both ways regress for a count that
+// must not move; information never does). The failure rate is the samples' statuses, judged in
+// FailuresAreJudgedSampleBySample.
+TEST(CompareMonteCarlo, EveryMetricRegressesTheWayItsDirectionSays) {
+  std::size_t judged = 0;
+  for (const MetricInfo& m : metric_table()) {
+    if (m.origin == Origin::samples) continue;
+    const std::string name(m.name);
+    const Direction d = expected_direction(name);
+    EXPECT_EQ(m.direction, d) << name << ": the table says " << to_string(m.direction);
+    // abs_lower on negative values: worse is further below 0.
+    const double sign = d == Direction::abs_lower ? -1.0 : 1.0;
+    const std::vector<double> base = normal(kN, sign * 1.0, 0.01, 11);
+    auto scaled = [&](double f) {
+      std::vector<double> v = base;
+      for (double& x : v) x *= f;
+      return v;
+    };
+    for (const double f : {0.8, 1.2}) {
+      const Comparison c = judge(mc_report_of(name, base, 7), mc_report_of(name, scaled(f), 7));
+      const Change* ch = change_of(c, name);
+      ASSERT_NE(ch, nullptr) << name << " x" << f;
+      EXPECT_EQ(ch->rule, AccuracyRule::paired) << name;
+      const bool larger_magnitude = f > 1.0;
+      Verdict want = Verdict::changed;
+      if (d == Direction::two_sided) want = Verdict::regressed;
+      if (d == Direction::higher) want = larger_magnitude ? Verdict::improved : Verdict::regressed;
+      if (d == Direction::lower || d == Direction::abs_lower) {
+        want = larger_magnitude ? Verdict::regressed : Verdict::improved;
+      }
+      EXPECT_EQ(ch->verdict, want) << name << " x" << f << ": " << to_string(ch->verdict);
+      EXPECT_EQ(c.regressed(), want == Verdict::regressed) << name << " x" << f;
+    }
+    ++judged;
+  }
+  EXPECT_GE(judged, 25u);
 }
 
 // Over repeated experiments with a known shift, a (1 − alpha) interval holds it in about
