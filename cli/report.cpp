@@ -8,6 +8,7 @@
 #include "cli/inputs.hpp"
 #include "cli/preflight_options.hpp"
 #include "cli/subcommand.hpp"
+#include "core/same_file.hpp"
 #include "reports/page/html_job.hpp"
 #include "reports/page/html_report.hpp"
 
@@ -26,6 +27,7 @@ void add_report(CLI::App& sub, CliState& state) {
   add_plugin_option(sub, state);
   on_parsed(sub, state, [args](const Registries& reg) {
     const report::Report r = read_report_or_fail(args->in);
+    refuse_directory_holding_input(args->out, "--out", args->in, "the report");
     report::check_page_directory(args->out, "--out");  // as run checks --html: before anything is simulated
     Progress progress(std::cerr, isatty(STDERR_FILENO) != 0);
     try {

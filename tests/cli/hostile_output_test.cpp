@@ -68,6 +68,34 @@ TEST_F(Hostile, NoSubcommandWritesOverItsOwnInput) {
   }
 }
 
+// report --out naming the directory that holds its report, at any depth and by any path (the
+// report named index.html, which the page would replace; one in fig/; the page directory
+// given as sub/../page): exit 2 naming both, the report as it was, no page.
+TEST_F(Hostile, ReportRefusesAnOutputDirectoryHoldingItsReport) {
+  write("q.json", quick_suite());
+  ASSERT_EQ(in_dir("run q.json --no-timing -o report.json").code, 0);
+  fs::create_directories(dir_ / "page" / "fig");
+  fs::create_directories(dir_ / "sub");
+  const std::string report = read_all(dir_ / "report.json");
+  struct Case {
+    std::string input, out;
+  };
+  for (const Case& c : {Case{"page/index.html", "page"}, Case{"page/fig/r.json", "page"}, Case{"page/index.html", "sub/../page"},
+                        Case{"page/r.json", "page/"}}) {
+    write(c.input, report);
+    const CommandResult r = in_dir("report " + c.input + " --out " + c.out);
+    EXPECT_EQ(r.code, 2) << c.input << " --out " << c.out << "\n" << r.output;
+    EXPECT_THAT(r.output, HasSubstr("--out " + c.out + ": holds the report " + c.input)) << c.input;
+    EXPECT_EQ(read_all(dir_ / c.input), report) << c.input;
+    fs::remove(dir_ / c.input);
+    EXPECT_FALSE(fs::exists(dir_ / "page" / "index.html")) << c.input;
+  }
+  // The report itself as the directory: refused as it is read, never written over.
+  const CommandResult itself = in_dir("report report.json --out report.json");
+  EXPECT_EQ(itself.code, 2) << itself.output;
+  EXPECT_EQ(read_all(dir_ / "report.json"), report);
+}
+
 // What every subcommand prints, when the standard output is full (/dev/full) or closed: exit 4
 // naming the standard output, never exit 0 with the table, the CSV or the verdict lost.
 TEST_F(Hostile, AStandardOutputThatCannotBeWrittenIsExit4) {
