@@ -2,24 +2,13 @@
 
 #include "bench/shard/shard.hpp"
 #include "core/config_error.hpp"
+#include "core/json_field.hpp"
 #include "results/monte_carlo.hpp"
 
 namespace ctrlbench::report {
 namespace {
 
 [[noreturn]] void fail(const std::string& source, const std::string& why) { throw ConfigError(source + ": " + why); }
-
-// `value` as a count or index: a JSON integer of at least 0. nlohmann converts -1 to a
-// std::size_t without a word (18446744073709551615); the value is refused as written instead.
-std::size_t unsigned_value(const nlohmann::json& value, const std::string& field, const std::string& source) {
-  if (!value.is_number_unsigned()) fail(source, field + ": expected an integer of at least 0, got " + value.dump());
-  return value.get<std::size_t>();
-}
-
-std::size_t unsigned_field(const nlohmann::json& j, const char* key, const std::string& source) {
-  if (!j.contains(key)) fail(source, std::string("shard.") + key + ": missing from the \"shard\" block");
-  return unsigned_value(j.at(key), std::string("shard.") + key, source);
-}
 
 void check_bounds(const ShardBlock& b, const std::string& source) {
   if (b.count == 0 || b.count > kMaxShards || b.index >= b.count) {
@@ -52,29 +41,33 @@ void check_items(const ShardBlock& b, std::size_t runs, const std::string& sourc
   }
 }
 
+// The block's members, read through JsonField: a missing or mistyped one is named by its path
+// ("shard.items[3]: expected a non-negative integer, got number -1"), a -1 as -1, never as
+// the std::size_t nlohmann would make of it.
+ShardBlock read_members(const JsonField& j) {
+  ShardBlock b;
+  b.index = j.at("index").get<std::size_t>();
+  b.count = j.at("count").get<std::size_t>();
+  b.total_items = j.at("total_items").get<std::size_t>();
+  b.samples_per_case = j.at("samples_per_case").get<std::size_t>();
+  b.items = j.at("items").get<std::vector<std::size_t>>();
+  b.suite_sha256 = j.at("suite_sha256").get<std::string>();
+  b.build = j.at("build").get<nlohmann::json>();
+  return b;
+}
+
 }  // namespace
 
 ShardBlock read_shard_block(const nlohmann::json& j, std::size_t runs, const std::string& source) {
   if (!j.is_object()) fail(source, "not a shard report (no \"shard\" block: written by ctrlbench run --shard I/N?)");
   ShardBlock b;
-  b.index = unsigned_field(j, "index", source);
-  b.count = unsigned_field(j, "count", source);
-  b.total_items = unsigned_field(j, "total_items", source);
-  b.samples_per_case = unsigned_field(j, "samples_per_case", source);
+  try {
+    b = read_members(JsonField(j, "shard"));
+  } catch (const std::runtime_error& e) {
+    fail(source, e.what());
+  }
   check_bounds(b, source);
-  if (!j.contains("items") || !j.at("items").is_array()) fail(source, "shard.items: expected a list of item indices");
-  const nlohmann::json& items = j.at("items");
-  b.items.reserve(items.size());
-  for (std::size_t n = 0; n < items.size(); ++n) {
-    b.items.push_back(unsigned_value(items[n], "shard.items[" + std::to_string(n) + "]", source));
-  }
   check_items(b, runs, source);
-  if (!j.contains("suite_sha256") || !j.at("suite_sha256").is_string()) {
-    fail(source, "shard.suite_sha256: expected a string");
-  }
-  b.suite_sha256 = j.at("suite_sha256").get<std::string>();
-  if (!j.contains("build")) fail(source, "shard.build: missing from the \"shard\" block");
-  b.build = j.at("build");
   return b;
 }
 

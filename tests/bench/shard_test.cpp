@@ -1,6 +1,7 @@
 // Shards and their merge: a partition balanced by steps, and a merged report equal, bit for
 // bit in metrics, to the report of one process; every malformed set of shards refused.
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -346,12 +347,28 @@ TEST(Merge, ForgedShardBlocksAreRefusedBeforeTheyAreTrusted) {
     bad[1].report.shard[key] = -1;
     const std::string message = message_of(bad);
     EXPECT_THAT(message, ::testing::HasSubstr(std::string("shard1.json: shard.") + key +
-                                              ": expected an integer of at least 0, got -1"));
+                                              ": expected a non-negative integer, got number -1"));
     EXPECT_THAT(message, ::testing::Not(::testing::HasSubstr("18446744073709551615")));
   }
   bad = three;
   bad[2].report.shard["items"][0] = -3;
-  EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard2.json: shard.items[0]: expected an integer of at least 0, got -3"));
+  EXPECT_THAT(message_of(bad),
+              ::testing::HasSubstr("shard2.json: shard.items[0]: expected a non-negative integer, got number -3"));
+  // Every member missing or of another kind: the file and the member's path, what was expected
+  // and what was found, never the JSON library's own text.
+  const std::vector<std::pair<std::function<void(nlohmann::json&)>, std::string>> forged = {
+      {[](nlohmann::json& b) { b["suite_sha256"] = 5; }, "shard1.json: shard.suite_sha256: expected a string, got number 5"},
+      {[](nlohmann::json& b) { b["items"] = "0,1"; }, "shard1.json: shard.items: expected a list, got string \"0,1\""},
+      {[](nlohmann::json& b) { b["items"][1] = 2.5; }, "shard1.json: shard.items[1]: expected a non-negative integer, got number 2.5"},
+      {[](nlohmann::json& b) { b["count"] = true; }, "shard1.json: shard.count: expected a non-negative integer, got boolean true"},
+      {[](nlohmann::json& b) { b.erase("build"); }, "shard1.json: shard.build: missing"},
+      {[](nlohmann::json& b) { b.erase("index"); }, "shard1.json: shard.index: missing"},
+  };
+  for (const auto& [forge, message] : forged) {
+    bad = three;
+    forge(bad[1].report.shard);
+    EXPECT_THAT(message_of(bad), ::testing::HasSubstr(message));
+  }
   bad = three;
   bad[0].report.shard["samples_per_case"] = report::kMaxSamplesPerRun + 1;
   EXPECT_THAT(message_of(bad), ::testing::HasSubstr("shard0.json: shard.samples_per_case: 10001, not in [1, 10000]"));
