@@ -96,6 +96,24 @@ TEST_F(CostCli, CompareGatesOnTheCountsAndSaysSo) {
   EXPECT_THAT(r.output, HasSubstr("REGRESSED: instruction count (exact)"));
 }
 
+// The committed baseline, as CI gates it: every built-in controller's absolute counts per step
+// within the "instructions" tolerance. A count is the binary's: another compiler, flags or
+// build type make other instructions, and the test says so and skips.
+TEST_F(CostCli, TheCommittedBaselineHoldsWithinItsTolerance) {
+  const std::string baseline = std::string(CTRLBENCH_SOURCE_DIR) + "/reports/baselines/cost_builtin.json";
+  const ctrlbench::report::Report base = ctrlbench::report::read_report(baseline);
+  const ctrlbench::report::Report now = cost("", "now.json");
+  for (const char* key : {"compiler", "flags", "build_type"}) {
+    if (base.context.at(key) != now.context.at(key)) {
+      GTEST_SKIP() << "the baseline was counted from a build with " << key << " " << base.context.at(key)
+                   << ", this one has " << now.context.at(key);
+    }
+  }
+  const CommandResult r = run_ctrlbench("compare " + baseline + " " + scratch_.file("now.json") + " --only instructions");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("REGRESSED")));
+}
+
 TEST_F(CostCli, AnUnknownNameIsBadInput) {
   const CommandResult r = run_ctrlbench("cost no_such_thing");
   EXPECT_EQ(r.code, 2);
