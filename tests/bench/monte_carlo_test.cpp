@@ -216,7 +216,8 @@ TEST(MonteCarloPairs, IdenticalControllersUnderSensorNoiseTieInEverySample) {
   EXPECT_EQ(rmse.n_pairs, 12u);
   EXPECT_EQ(report::to_json(r.pairs[0]).at("metrics").at("rmse_m").at("a_win_rate"), 0.0);
   j["plants"][0]["params"]["noise_std_m"] = 0.0;
-  const report::SampleSet& quiet = *find(run(j, 2), "one/linear2/step").samples;
+  const report::Report without_noise = run(j, 2);
+  const report::SampleSet& quiet = *find(without_noise, "one/linear2/step").samples;
   for (std::size_t i = 0; i < 12; ++i) {
     EXPECT_NE(quiet.metrics.at("rmse_m")[i], a.metrics.at("rmse_m")[i]) << "sample " << i << ": the noise did not reach the loop";
   }
