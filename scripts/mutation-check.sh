@@ -4,7 +4,11 @@
 # Each mutation below is a small, deliberate bug of the kind a hand study found surviving every
 # test (issue 14): the gate ignoring a metric, a report written in place, the budget judged on
 # the median, even trace decimation, max |e| on the signed error, metrics of the noisy reading,
-# timing from the worst replay, and three errors of the paper's math. The script applies each
+# timing from the worst replay, and three errors of the paper's math; and eight in the newer
+# code (issue 24): a min constraint judged as a max, noise drawn per controller, a win rate
+# without its ties, Mann-Whitney without the tie correction, an asymmetric bootstrap interval,
+# saturation blind to the slew limit, a count per step taken as a ratio, bandwidth judged
+# lower-is-better. The script applies each
 # to a scratch copy of the source (never to this tree), builds it, runs the tests that should
 # catch it, reverts it, and prints a table: mutation -> the tests that failed. A mutation no
 # test catches, or one that no longer applies to the code, makes it exit 1.
@@ -39,7 +43,7 @@ names=() files=() tests_of=() substs=()
 mutation() { names+=("$1"); files+=("$2"); tests_of+=("$3"); substs+=("$4"); }
 
 mutation compare-ignores-a-metric compare/compare.cpp '^(Gate|Compare)\.' \
-  's/\Qfor (const auto& [name, unused] : metrics) {\E/$&\n        if (name == "overshoot_pct") continue;/'
+  's/\Qfor (const std::string& name : names) judge_metric(\E/for (const std::string& name : names) if (name != "overshoot_pct") judge_metric(/'
 mutation write-in-place-core core/atomic_file.cpp '^(AtomicFile|Report)\.' \
   's/\Qconst int fd = ::mkstemp(name.data());\E/name = path.string();\n  const int fd = ::open(name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);/'
 mutation report-write-in-place results/report.cpp '^(Report|AtomicFile)\.' \
@@ -54,14 +58,32 @@ mutation even-plot-stride reports/page/page_traces.cpp '^(PlotStride|Figure|Repo
   's/\Qstd::max(1LL, rows \/ 2000) | 1)\E/std::max(1LL, rows \/ 2000))/'
 mutation max-error-signed metrics/metrics.cpp '^(Metrics|Simulate)\.' \
   's/\Qif (a > max_abs_) {\E\n(\s*)\Qmax_abs_ = a;\E/if (e > max_abs_) {\n$1max_abs_ = e;/'
-mutation metrics-of-measured-y sim/simulate.cpp '^(Simulate|Runner|Metrics)\.' \
+mutation metrics-of-measured-y sim/closed_loop.hpp '^(Simulate|Runner|Metrics)\.' \
   's/\Qmetrics->add(t, ref.r, y_true,\E/metrics->add(t, ref.r, m.y,/'
-mutation terminal-term-sign controllers/tsm_smdo.cpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
+mutation terminal-term-sign controllers/tsm_smdo.hpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
   's/\Qconst double s = edot + p_.mu *\E/const double s = edot - p_.mu */'
-mutation f-hat-not-subtracted controllers/tsm_smdo.cpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
+mutation f-hat-not-subtracted controllers/tsm_smdo.hpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
   's/\Q(-a - reach - f_hat_) * b_inv_\E/(-a - reach) * b_inv_/'
-mutation k0-term-dropped controllers/tsm_smdo.cpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
+mutation k0-term-dropped controllers/tsm_smdo.hpp '^(Builtins/)?(TsmSmdo|TsmBehaviour|EveryController|ControllerRegistry)\.' \
   's/\Qk0_term = p_.k0 * e0dot;\E/k0_term = 0.0;/'
+
+# The newer code (issue 24): tuning, Monte Carlo, statistics, compare, the loop, cost.
+mutation tune-min-judged-as-max tune/evaluator.cpp '^Tune\.' \
+  's/\Q(c.upper ? v - c.bound : c.bound - v)\E/(v - c.bound)/'
+mutation noise-seed-per-controller bench/runner.cpp '^MonteCarlo(Pairs|Run)\.' \
+  's/\Qsim.seed = noise_seed(u, c.seed, i);\E/sim.seed = noise_seed(u, c.seed, i) + c.controller;/'
+mutation win-rate-without-ties results/monte_carlo.cpp '^(Paired|MonteCarloReport|MonteCarloPairs)\.' \
+  's/\Qstatic_cast<double>(m.a_wins) \/ n : kNaN\E/static_cast<double>(m.a_wins) \/ (n - static_cast<double>(m.ties)) : kNaN/'
+mutation mann-whitney-without-tie-correction compare/compare.cpp '^(MannWhitney|Compare)\.' \
+  's/\Qties += t * t * t - t;\E/ties += 0.0 * t;/'
+mutation bootstrap-upper-bound-at-95 core/stats/statistics.cpp '^(Bootstrap|Paired|MonteCarloReport)\.' \
+  's/\Qquantile_sorted(means, 0.975)\E/quantile_sorted(means, 0.95)/'
+mutation saturation-ignores-the-slew-limit sim/closed_loop.hpp '^(Simulate|Actuator|LoopHealth)\.' \
+  's/\Q || sp.saturated();\E/;/'
+mutation cost-count-is-the-ratio bench/cost/cost.cpp '^(MeasureCost|CallgrindDump|CostCli)\.' \
+  's/\Q(b->second - a->second) \/ static_cast<double>(steps)\E/b->second \/ static_cast<double>(2 * steps)/'
+mutation bandwidth-lower-is-better metrics/metric_table.cpp '^(CompareMonteCarlo|Compare|Gate|MetricNames)\.' \
+  's/\QMetricInfo{"bandwidth_hz", "Hz", Direction::higher\E/MetricInfo{"bandwidth_hz", "Hz", Direction::lower/'
 
 mkdir -p "$src" "$build"
 
