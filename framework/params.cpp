@@ -70,6 +70,16 @@ ParamSpec ParamSpec::choice(std::string name, std::string def, std::vector<std::
   return s;
 }
 
+ParamSpec ParamSpec::array(std::string name, const nlohmann::json& def, std::string unit, std::string description) {
+  ParamSpec s;
+  s.name = std::move(name);
+  s.type = ParamType::array;
+  s.default_choice = def.is_null() ? std::string() : def.dump();
+  s.unit = std::move(unit);
+  s.description = std::move(description);
+  return s;
+}
+
 std::string TuneRange::to_string() const {
   // Appended piece by piece: GCC 12 warns (-Wrestrict) on "[" + std::string.
   std::string out(1, '[');
@@ -94,6 +104,7 @@ nlohmann::json ParamSpec::default_json() const {
     case ParamType::integer: return static_cast<long long>(default_number);
     case ParamType::boolean: return default_number != 0.0;
     case ParamType::choice: return default_choice;
+    case ParamType::array: return default_choice.empty() ? nlohmann::json() : nlohmann::json::parse(default_choice);
   }
   return nullptr;
 }
@@ -125,6 +136,17 @@ std::string refused_value(double v) {
   return buf;
 }
 
+// How deep an array parameter may nest: a matrix is two levels, a list of complex numbers
+// ([re, im] pairs) two; three leave room for a list of matrices.
+constexpr int kMaxArrayDepth = 3;
+
+// A JSON array whose members are numbers or such arrays, nested `depth` levels at most.
+bool is_number_array(const nlohmann::json& v, int depth) {
+  if (!v.is_array() || depth < 1) return false;
+  return std::all_of(v.begin(), v.end(),
+                     [depth](const nlohmann::json& m) { return m.is_number() || is_number_array(m, depth - 1); });
+}
+
 }  // namespace
 
 std::string ParamSpec::type_name() const {
@@ -133,6 +155,7 @@ std::string ParamSpec::type_name() const {
     case ParamType::integer: return "integer";
     case ParamType::boolean: return "boolean";
     case ParamType::choice: return "one of " + join(choices, "|");
+    case ParamType::array: return "array";
   }
   return "?";
 }
@@ -152,6 +175,10 @@ long long ParamValues::integer(std::string_view name) const {
 }
 bool ParamValues::flag(std::string_view name) const { return at(name).number != 0.0; }
 const std::string& ParamValues::choice(std::string_view name) const { return at(name).text; }
+nlohmann::json ParamValues::array(std::string_view name) const {
+  const Value& v = at(name);
+  return v.text.empty() ? nlohmann::json() : nlohmann::json::parse(v.text);
+}
 bool ParamValues::given(std::string_view name) const { return at(name).given; }
 
 nlohmann::json ParamValues::to_json() const {
@@ -162,6 +189,7 @@ nlohmann::json ParamValues::to_json() const {
       case ParamType::integer: out[name] = static_cast<long long>(v.number); break;
       case ParamType::boolean: out[name] = v.number != 0.0; break;
       case ParamType::choice: out[name] = v.text; break;
+      case ParamType::array: out[name] = v.text.empty() ? nlohmann::json() : nlohmann::json::parse(v.text); break;
     }
   }
   return out;
@@ -223,6 +251,13 @@ ParamValues validate_params(const ParamSpecs& specs, const nlohmann::json& given
           }
           v.number = static_cast<double>(g.get<long long>());
           break;
+        case ParamType::array:
+          if (!is_number_array(g, kMaxArrayDepth)) {
+            throw ConfigError(field + ": expected an array of numbers (or of such arrays, " +
+                              std::to_string(kMaxArrayDepth) + " levels at most), got " + json_kind(g));
+          }
+          v.text = g.dump();
+          break;
         case ParamType::number:
           if (!g.is_number()) {
             throw ConfigError(field + ": expected a number" +
@@ -273,6 +308,12 @@ void check_specs(const ParamSpecs& specs, std::string_view owner) {
         if (std::find(s.choices.begin(), s.choices.end(), s.default_choice) == s.choices.end()) {
           throw ConfigError(field + ": default \"" + s.default_choice + "\" is not one of its choices (" +
                             join(s.choices, "|") + ")");
+        }
+        break;
+      case ParamType::array:
+        if (!s.default_choice.empty() &&
+            !is_number_array(nlohmann::json::parse(s.default_choice, nullptr, false), kMaxArrayDepth)) {
+          throw ConfigError(field + ": default " + s.default_choice + " is not an array of numbers");
         }
         break;
       case ParamType::boolean: break;

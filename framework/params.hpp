@@ -36,7 +36,10 @@ struct Range {
   std::string to_string() const;
 };
 
-enum class ParamType { number, integer, boolean, choice };
+/// array: a JSON array of numbers or of such arrays (a polynomial, a matrix row-major), its
+/// shape checked by what reads it; its default (JSON text) may be empty: none, read only where
+/// given.
+enum class ParamType { number, integer, boolean, choice, array };
 
 /// How a tuner moves along a parameter: in equal steps of the value (linear) or of its
 /// logarithm (log: a gain known only to a decade or so).
@@ -57,7 +60,7 @@ struct ParamSpec {
   std::string name;
   ParamType type = ParamType::number;
   double default_number = 0.0;         ///< number, integer and boolean (0/1) defaults
-  std::string default_choice;          ///< choice default
+  std::string default_choice;          ///< choice default; an array's as JSON text ("" for none)
   std::vector<std::string> choices;    ///< allowed values of a choice
   std::string unit;                    ///< SI unit, "" when dimensionless
   Range range;                         ///< allowed values of number and integer
@@ -70,6 +73,8 @@ struct ParamSpec {
   static ParamSpec boolean(std::string name, bool def, std::string description);
   static ParamSpec choice(std::string name, std::string def, std::vector<std::string> choices,
                           std::string description);
+  /// An array parameter; `def` is its default (null: none, the parameter is read only where given).
+  static ParamSpec array(std::string name, const nlohmann::json& def, std::string unit, std::string description);
 
   /// This spec, declared tunable over [min, max]. Throws std::logic_error for a range that is
   /// empty, outside `range`, or log through 0 (a declaration is code, not user input).
@@ -77,7 +82,7 @@ struct ParamSpec {
 
   /// The default as JSON.
   nlohmann::json default_json() const;
-  /// "number", "integer", "boolean" or "one of a|b|c".
+  /// "number", "integer", "boolean", "array" or "one of a|b|c".
   std::string type_name() const;
 };
 
@@ -90,6 +95,8 @@ class ParamValues {
   long long integer(std::string_view name) const;
   bool flag(std::string_view name) const;
   const std::string& choice(std::string_view name) const;
+  /// An array parameter's value (given or default), null where it has neither.
+  nlohmann::json array(std::string_view name) const;
   /// True when the value was given rather than defaulted.
   bool given(std::string_view name) const;
 
@@ -100,7 +107,7 @@ class ParamValues {
   friend ParamValues validate_params(const ParamSpecs&, const nlohmann::json&, std::string_view);
   struct Value {
     double number = 0.0;
-    std::string text;
+    std::string text;  ///< a choice's text; an array's JSON text ("" for none)
     ParamType type = ParamType::number;
     bool given = false;
   };

@@ -59,6 +59,8 @@ class Registry {
       if (it == e.specs.end()) throw std::logic_error("preset " + e.name + ": no parameter " + key);
       if (value.is_string()) {
         it->default_choice = value.template get<std::string>();
+      } else if (value.is_array()) {
+        it->default_choice = value.dump();
       } else if (value.is_boolean()) {
         it->default_number = value.template get<bool>() ? 1.0 : 0.0;
       } else {

@@ -170,6 +170,13 @@ int check_bad_params(const R& registry, const std::string& name, bool build_insi
         EXPECT_EQ(refused(s.name, 1), field + ": expected a boolean, got number 1");
         EXPECT_EQ(refused(s.name, "true"), field + ": expected a boolean, got string \"true\"");
         break;
+      case ParamType::array: {
+        const std::string expected = field + ": expected an array of numbers (or of such arrays, 3 levels at most), got ";
+        EXPECT_EQ(refused(s.name, 1), expected + "number 1");
+        EXPECT_EQ(refused(s.name, nlohmann::json::array({"1"})), expected + "array [\"1\"]");
+        EXPECT_EQ(refused(s.name, nlohmann::json::parse("[[[[1]]]]")), expected + "array [[[[1]]]]");
+        break;
+      }
       case ParamType::choice: {
         const std::string choices = joined(s.choices, "|");
         const std::vector<std::string> bad_choices = {"no_such_choice", "", s.choices.empty() ? "x" : s.choices.front() + " "};

@@ -36,11 +36,13 @@ TEST(BadParamsChecker, TriesEveryKindOfDeclaration) {
                  ParamSpec::number("offset", 0.0, "m", Range::any(), "no finite end"),
                  ParamSpec::integer("count", 10, Range::closed(1, 1e6), "an integer closed at both ends"),
                  ParamSpec::boolean("flag", false, "a boolean"),
-                 ParamSpec::choice("mode", "a", {"a", "b"}, "a choice")},
+                 ParamSpec::choice("mode", "a", {"a", "b"}, "a choice"),
+                 ParamSpec::array("coefficients", nullptr, "", "an array")},
                 [](const ParamValues&) { return std::make_unique<testing::ConstantController>(0.0); }});
   // 2 unknown names; gain 2 outside + 2 inside + NaN, +-inf + a string; order 1 + 1 + 3 + 1;
-  // share 2 + 2 + 3 + 1; offset 3 + 1; count 2 + 2 + 3 + a string + 1.5; flag 2; mode 3 + 1.
-  EXPECT_EQ(testing::check_bad_params(registry, "every_kind"), 2 + 8 + 6 + 8 + 4 + 9 + 2 + 4);
+  // share 2 + 2 + 3 + 1; offset 3 + 1; count 2 + 2 + 3 + a string + 1.5; flag 2; mode 3 + 1;
+  // coefficients a number, an array of a string, an array too deep.
+  EXPECT_EQ(testing::check_bad_params(registry, "every_kind"), 2 + 8 + 6 + 8 + 4 + 9 + 2 + 4 + 3);
 }
 
 }  // namespace

@@ -75,6 +75,30 @@ TEST(Params, UnknownKeyListsKnownOnes) {
               AllOf(HasSubstr("unknown parameter 'lamda'"), HasSubstr("lambda, tau, count")));
 }
 
+TEST(Params, AnArrayIsGivenOrDefaultedOrAbsentAndItsShapeIsChecked) {
+  const ParamSpecs arrays = {ParamSpec::array("num", nlohmann::json::array({1.0, 2.0}), "", "a polynomial"),
+                             ParamSpec::array("A", nullptr, "", "a matrix, read only where given")};
+  const ParamValues defaults = validate_params(arrays, nullptr, "lti");
+  EXPECT_EQ(defaults.array("num"), nlohmann::json::array({1.0, 2.0}));
+  EXPECT_TRUE(defaults.array("A").is_null());
+  EXPECT_FALSE(defaults.given("A"));
+  EXPECT_TRUE(defaults.to_json().at("A").is_null());
+  const nlohmann::json matrix = nlohmann::json::parse("[[1, 0.5], [-2, 3e-9]]");
+  const ParamValues given = validate_params(arrays, {{"A", matrix}}, "lti");
+  EXPECT_EQ(given.array("A"), matrix);
+  EXPECT_TRUE(given.given("A"));
+  EXPECT_EQ(given.to_json().at("A"), matrix);
+  try {
+    validate_params(arrays, {{"A", nlohmann::json::parse("[[1, true]]")}}, "lti");
+    ADD_FAILURE() << "a boolean in a matrix was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "lti.A: expected an array of numbers (or of such arrays, 3 levels at most), got array [[1,true]]");
+  }
+  EXPECT_EQ(ParamSpec::array("x", nullptr, "", "none").default_json(), nlohmann::json());
+  EXPECT_EQ(arrays[0].type_name(), "array");
+  EXPECT_THROW(check_specs({ParamSpec::array("x", nlohmann::json::array({"a"}), "", "bad default")}, "lti"), ConfigError);
+}
+
 TEST(Params, WrongTypesAreNamed) {
   EXPECT_THAT(error_of({{"tau", "fast"}}),
               AllOf(HasSubstr("tsm.tau"), HasSubstr("expected a number in s"), HasSubstr("\"fast\"")));
