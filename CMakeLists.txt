@@ -89,7 +89,7 @@ endfunction()
 # The executables stay where scripts and users find them: build/bench/.
 set(CTRLBENCH_EXE_DIR ${CMAKE_CURRENT_BINARY_DIR}/bench)
 
-set(CTRLBENCH_SHARED_LAYERS core framework controllers plants references plugins metrics sim results bench
+set(CTRLBENCH_SHARED_LAYERS core framework lti controllers plants references plugins metrics sim results bench
     reports compare)
 foreach(_layer IN LISTS CTRLBENCH_SHARED_LAYERS ITEMS tune cli)
   add_subdirectory(${_layer})

@@ -16,6 +16,7 @@ add_test(NAME Build.NoRunpathResolvesAgainstTheWorkingDirectory
 
 add_subdirectory(core)
 add_subdirectory(framework)
+add_subdirectory(lti)
 add_subdirectory(plants)
 add_subdirectory(references)
 add_subdirectory(metrics)

@@ -195,6 +195,9 @@ TEST(Layering, EveryIncludeOfTheTreeGoesDownAndEveryFolderLinksExactlyWhatItIncl
   EXPECT_GE(rank.size(), 10u);
   EXPECT_EQ(rank.at("core"), 0);
   EXPECT_LT(rank.at("framework"), rank.at("controllers"));
+  EXPECT_LT(rank.at("framework"), rank.at("lti"));  // linear systems: below what runs them
+  EXPECT_LT(rank.at("lti"), rank.at("controllers"));
+  EXPECT_LT(rank.at("lti"), rank.at("plants"));
   EXPECT_LT(rank.at("bench"), rank.at("reports"));
   EXPECT_LT(rank.at("compare"), rank.at("cli"));
 }
