@@ -19,6 +19,7 @@
 #include "core/exception_text.hpp"
 #include "core/json_file.hpp"
 #include "core/worker_pool.hpp"
+#include "framework/configuration_record.hpp"
 #include "metrics/loop_health.hpp"
 #include "results/context.hpp"
 #include "sim/simulate.hpp"
@@ -164,6 +165,11 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
       trace = run_samples(run, s, c, reg, params.controller, params.plant, *reference, sim);
     } else {
       trace = simulate_into(run, *plant, *controller, *reference, sim, steps);
+    }
+    if (const auto* record = dynamic_cast<const RecordsConfiguration*>(controller.get())) {
+      // Monte Carlo samples run controllers of their own: this one is configured here.
+      if (s.uncertainty) controller->reset(plant->nominal(), s.sim.dt_s);
+      run.controller_record = record->configuration_record();
     }
     if (!trace) return out;  // a shard's share of the samples without sample 0: another shard has the trace
 

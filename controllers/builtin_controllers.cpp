@@ -2,6 +2,7 @@
 
 #include "controllers/adrc.hpp"
 #include "controllers/bl_smc.hpp"
+#include "controllers/lti_controller.hpp"
 #include "controllers/pid.hpp"
 #include "controllers/tsm_smdo.hpp"
 
@@ -98,6 +99,10 @@ void register_builtin_controllers(ControllerRegistry& registry) {
                                                          p.number("derivative_filter_hz"), p.flag("feedforward"),
                                                          p.flag("anti_windup")});
                 }});
+
+  registry.add({"lti", "a linear controller as data: tf, zpk, state space or sos, continuous or discrete (docs/lti.md)",
+                lti_controller_specs(),
+                [](const ParamValues& p) { return std::make_unique<LtiController>(lti_controller_config(p)); }});
 
   const AdrcParams adrc;
   registry.add({"adrc", "linear ADRC: extended state observer + PD on the estimates (Gao 2003)",

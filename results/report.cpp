@@ -124,6 +124,7 @@ nlohmann::json to_json(const Run& run) {
   if (!run.error.empty()) j["error"] = run.error;
   if (run.status == "diverged") j["diverged_at_s"] = run.diverged_at_s;
   if (!run.cause.empty()) j["cause"] = run.cause;
+  if (!run.controller_record.is_null()) j["controller_record"] = run.controller_record;
   if (run.timing) j["timing"] = to_json(*run.timing);
   if (run.samples) j["samples"] = to_json(*run.samples);
   if (!run.frequency_response.empty()) {
@@ -177,6 +178,7 @@ Run run_from_json(const JsonField& rj) {
   run.wall_s = rj.at("sim").at("wall_s").get<double>();
   run.diverged_at_s = rj.get_or("diverged_at_s", 0.0);
   run.cause = rj.get_or("cause", std::string());
+  if (rj.has("controller_record")) run.controller_record = rj.at("controller_record").object();
   if (rj.has("samples")) run.samples = samples_from_json(rj.at("samples"));
   return run;
 }

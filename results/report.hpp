@@ -49,6 +49,9 @@ struct Run {
   double wall_s = 0;
   double diverged_at_s = 0;
   std::string cause;       ///< for status diverged: why ("controller output not finite", ...)
+  /// What the controller worked out at reset (framework/configuration_record.hpp: an lti
+  /// controller's discrete poles, zeros, stability, DC gain); null for most controllers.
+  nlohmann::json controller_record;
   /// Monte Carlo: the samples (metrics above are then their means; trace, frequency response
   /// and timing are sample 0's). Absent for a run of the nominal plant alone.
   std::optional<SampleSet> samples;

@@ -17,8 +17,10 @@ namespace {
 class EveryControllersParameters : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryControllersParameters, RefusesEachBadValueByNameAndValue) {
-  // Two unknown names at least, whatever the controller declares.
-  EXPECT_GE(testing::check_bad_params(testing::registries().controllers, GetParam()), 2);
+  // Two unknown names at least, whatever the controller declares. lti's values are given
+  // together (dt with domain z, anti_windup_gain with back_calculation): checked against the
+  // declaration alone, its combinations in tests/controllers/lti_controller_test.cpp.
+  EXPECT_GE(testing::check_bad_params(testing::registries().controllers, GetParam(), GetParam() != "lti"), 2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Builtins, EveryControllersParameters, ::testing::ValuesIn(testing::builtin_controller_names()),

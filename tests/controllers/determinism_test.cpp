@@ -100,13 +100,25 @@ std::string first_difference(const Outputs& got, const Outputs& want) {
 
 // The controller's defaults, then each other value of each of its choices and flags, one at a
 // time: a branch that keeps state only in one setting is covered too.
-std::vector<nlohmann::json> settings(const ParamSpecs& specs) {
-  std::vector<nlohmann::json> out = {nlohmann::json::object()};
-  for (const ParamSpec& s : specs) {
-    if (s.type == ParamType::boolean) out.push_back({{s.name, s.default_number == 0.0}});
+// A value the controller refuses alone (lti's domain z needs its dt, input two_dof a state
+// space of two inputs) is left out: tests/controllers/lti_controller_test.cpp runs those with
+// what they need.
+std::vector<nlohmann::json> settings(const std::string& controller) {
+  const auto& registry = testing::registries().controllers;
+  std::vector<nlohmann::json> candidates = {nlohmann::json::object()};
+  for (const ParamSpec& s : registry.get(controller).specs) {
+    if (s.type == ParamType::boolean) candidates.push_back({{s.name, s.default_number == 0.0}});
     if (s.type != ParamType::choice) continue;
     for (const std::string& c : s.choices) {
-      if (c != s.default_choice) out.push_back({{s.name, c}});
+      if (c != s.default_choice) candidates.push_back({{s.name, c}});
+    }
+  }
+  std::vector<nlohmann::json> out;
+  for (const nlohmann::json& c : candidates) {
+    try {
+      registry.create(controller, c);
+      out.push_back(c);
+    } catch (const ConfigError&) {
     }
   }
   return out;
@@ -123,7 +135,7 @@ class EveryControllerOnEveryPlant : public ::testing::TestWithParam<Combination>
 TEST_P(EveryControllerOnEveryPlant, FreshAndResetInstancesGiveTheSameBits) {
   const auto& [controller, plant_name] = GetParam();
   const Registries& reg = testing::registries();
-  for (const nlohmann::json& params : settings(reg.controllers.get(controller).specs)) {
+  for (const nlohmann::json& params : settings(controller)) {
     for (const std::string& reference_name : testing::builtin_reference_names()) {
       SCOPED_TRACE(controller + " " + params.dump() + " on " + plant_name + " following " + reference_name);
       auto plant = reg.plants.create(plant_name, nullptr);
