@@ -195,7 +195,9 @@ Zpk to_zpk(const Form& form, int input) {
   }, form);
 }
 
-StateSpace to_state_space(const Zpk& zpk) {
+namespace {
+
+std::vector<StateSpace> zpk_sections(const Zpk& zpk) {
   std::vector<Polynomial> dens = real_factors(zpk.poles);
   std::vector<Polynomial> nums = real_factors(zpk.zeros);
   if (dens.empty()) dens.push_back({1.0});
@@ -203,16 +205,34 @@ StateSpace to_state_space(const Zpk& zpk) {
   // pole quadratics); a linear zero goes to the next section, which has room for it.
   nums.resize(dens.size(), Polynomial{1.0});
   for (double& c : nums[0]) c *= zpk.gain;
-  StateSpace s = section_state_space({nums[0], dens[0]});
-  for (std::size_t i = 1; i < dens.size(); ++i) s = series(s, section_state_space({nums[i], dens[i]}));
+  std::vector<StateSpace> out;
+  for (std::size_t i = 0; i < dens.size(); ++i) out.push_back(section_state_space({nums[i], dens[i]}));
+  return out;
+}
+
+std::vector<StateSpace> sos_sections(const Sections& sos) {
+  std::vector<StateSpace> out;
+  for (const Section& s : sos) out.push_back(section_state_space(section_tf(s)));
+  return out;
+}
+
+}  // namespace
+
+StateSpace in_series(const std::vector<StateSpace>& parts) {
+  StateSpace s = parts.at(0);
+  for (std::size_t i = 1; i < parts.size(); ++i) s = series(s, parts[i]);
   return s;
 }
 
-StateSpace to_state_space(const Sections& sos) {
-  StateSpace s = section_state_space(section_tf(sos.at(0)));
-  for (std::size_t i = 1; i < sos.size(); ++i) s = series(s, section_state_space(section_tf(sos[i])));
-  return s;
+std::vector<StateSpace> sections_of(const Form& form) {
+  if (const auto* sos = std::get_if<Sections>(&form)) return sos_sections(*sos);
+  if (std::holds_alternative<StateSpace>(form)) return {std::get<StateSpace>(form)};
+  return zpk_sections(to_zpk(form));
 }
+
+StateSpace to_state_space(const Zpk& zpk) { return in_series(zpk_sections(zpk)); }
+
+StateSpace to_state_space(const Sections& sos) { return in_series(sos_sections(sos)); }
 
 StateSpace to_state_space(const Form& form) {
   return std::visit([](const auto& f) -> StateSpace {

@@ -35,6 +35,14 @@ StateSpace to_state_space(const Sections& sos);
 /// where D ≠ 0, else the finite generalized eigenvalues of the pencil [[A, B], [C, D]] − λ·[[I, 0], [0, 0]].
 std::vector<std::complex<double>> transmission_zeros(const StateSpace& ss, int input = 0);
 
+/// A one-input form (not A/B/C/D) as its sections' state spaces, first to last: in series
+/// they are to_state_space(form). A substitution (tustin, matched) applied to each section is
+/// applied to the whole, and keeps each section's cancellations (tustin's zeros at z = −1)
+/// within the section, where they cost digits of that section only.
+std::vector<StateSpace> sections_of(const Form& form);
+/// `parts` in series, the first's output the second's input.
+StateSpace in_series(const std::vector<StateSpace>& parts);
+
 /// The states of `form`'s state space.
 int order_of(const Form& form);
 

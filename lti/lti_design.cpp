@@ -44,7 +44,11 @@ StateSpace discretized(const Form& form, const Domain& domain, double Ts, const 
   switch (domain.method) {
     case Method::zoh: return c2d_zoh(ss, Ts);
     case Method::foh: return c2d_foh(ss, Ts);
-    case Method::tustin: return c2d_tustin(ss, Ts, 2.0 * std::numbers::pi * domain.prewarp_hz);
+    case Method::tustin: {
+      std::vector<StateSpace> parts = sections_of(form);
+      for (StateSpace& p : parts) p = c2d_tustin(p, Ts, 2.0 * std::numbers::pi * domain.prewarp_hz);
+      return in_series(parts);
+    }
     case Method::matched:
       if (ss.inputs() != 1) throw ConfigError(who + ".method = matched: for one input only, not " + std::to_string(ss.inputs()));
       return to_state_space(c2d_matched(to_zpk(form), Ts));

@@ -3,7 +3,8 @@
 #   scripts/setup.sh               the build packages (required)
 #   scripts/setup.sh --test-tools  also the tools some tests drive: Chromium (the HTML page's
 #                                  browser test), slurm-wlm and munge (a real local Slurm),
-#                                  GNU parallel, SciPy (the Mann-Whitney reference); without
+#                                  GNU parallel, SciPy (the Mann-Whitney reference and the lti
+#                                  oracles), Octave's control package (the lti oracles); without
 #                                  them those tests are skipped, loudly
 #   scripts/setup.sh --fuzz-tools  also clang 14 and its libFuzzer runtime (scripts/fuzz.sh),
 #                                  required like the build packages
@@ -27,7 +28,7 @@ fi
 test_tools=()
 for option in "$@"; do
   case $option in
-    --test-tools) test_tools=(chromium slurm-wlm munge parallel python3-scipy) ;;
+    --test-tools) test_tools=(chromium slurm-wlm munge parallel python3-scipy python3-numpy octave octave-control) ;;
     --fuzz-tools) packages+=(clang libclang-rt-14-dev) ;;
     *) echo "setup: unknown option $option (expected --test-tools or --fuzz-tools)" >&2; exit 2 ;;
   esac
