@@ -2,6 +2,7 @@
 
 #include <regex.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -258,6 +259,22 @@ Budget budget_of(const nlohmann::json& j, const std::string& source) {
   return out;
 }
 
+// With an explicit `cases` list, an entry no case names would run nowhere: refused, so that a
+// controller added to `controllers` and forgotten in `cases` is not dropped without a word.
+void check_every_entry_used(const std::vector<ComponentSpec>& entries, const std::vector<Suite::Triple>& cases,
+                            std::size_t Suite::Triple::*field, const std::string& list, const std::string& key,
+                            const std::string& source) {
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const bool used = std::any_of(cases.begin(), cases.end(), [&](const Suite::Triple& t) { return t.*field == i; });
+    if (!used) {
+      fail(source, list + "[" + std::to_string(i) + "]",
+           "\"" + entries[i].display() + "\" is used by no entry of cases; add a case with \"" + key + "\": \"" +
+               entries[i].display() + "\" or remove it from " + list + " (without cases, every " + key +
+               " runs in the cross product)");
+    }
+  }
+}
+
 // `cases`: explicit (controller, plant, reference) triples, each named by its display name.
 std::vector<Suite::Triple> cases_of(const Suite& s, const nlohmann::json& cases, const std::string& source) {
   if (!cases.is_array()) fail(source, "cases", "expected a list, got " + kind_of(cases));
@@ -273,6 +290,9 @@ std::vector<Suite::Triple> cases_of(const Suite& s, const nlohmann::json& cases,
     out.push_back({controller, plant, index(s.references, "reference")});
   }
   if (out.empty()) fail(source, "cases", "empty list: nothing to run");
+  check_every_entry_used(s.controllers, out, &Suite::Triple::controller, "controllers", "controller", source);
+  check_every_entry_used(s.plants, out, &Suite::Triple::plant, "plants", "plant", source);
+  check_every_entry_used(s.references, out, &Suite::Triple::reference, "references", "reference", source);
   return out;
 }
 

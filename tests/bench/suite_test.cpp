@@ -127,12 +127,30 @@ TEST(Suite, DuplicateEntriesNeedALabel) {
 TEST(Suite, ExplicitCasesReferToEntries) {
   auto j = minimal();
   j["controllers"] = {"pid", "bl_smc"};
-  j["cases"] = {{{"controller", "bl_smc"}, {"plant", "li2014"}, {"reference", "step_1um"}}};
+  j["cases"] = {{{"controller", "bl_smc"}, {"plant", "li2014"}, {"reference", "step_1um"}},
+                {{"controller", "pid"}, {"plant", "li2014"}, {"reference", "step_1um"}}};
   const auto cases = expand_cases(parse_suite(j, "s.json", reg()), "");
-  ASSERT_EQ(cases.size(), 1u);
+  ASSERT_EQ(cases.size(), 2u);
   EXPECT_EQ(cases[0].id, "bl_smc/li2014/step_1um");
   j["cases"] = {{{"controller", "tsm"}, {"plant", "li2014"}, {"reference", "step_1um"}}};
   EXPECT_THAT(error_of(j), AllOf(HasSubstr("cases[0].controller"), HasSubstr("\"tsm\" is not in the suite")));
+}
+
+// A controller listed and forgotten in `cases` ran nowhere, silently, exit 0: now the entry and
+// the two ways out are named. Plants and references alike.
+TEST(Suite, ExplicitCasesUseEveryEntry) {
+  auto j = minimal();
+  j["controllers"] = {"pid", "bl_smc"};
+  j["cases"] = {{{"controller", "bl_smc"}, {"plant", "li2014"}, {"reference", "step_1um"}}};
+  EXPECT_THAT(error_of(j), AllOf(HasSubstr("s.json: controllers[0]"), HasSubstr("\"pid\" is used by no entry of cases"),
+                                 HasSubstr("add a case with \"controller\": \"pid\""),
+                                 HasSubstr("remove it from controllers")));
+  j["controllers"] = {"bl_smc"};
+  j["references"] = {"step_1um", "sine_5hz"};
+  EXPECT_THAT(error_of(j), AllOf(HasSubstr("references[1]"), HasSubstr("\"sine_5hz\" is used by no entry")));
+  j["references"] = {"step_1um"};
+  j["plants"] = {"li2014", "li2014_literal"};
+  EXPECT_THAT(error_of(j), AllOf(HasSubstr("plants[1]"), HasSubstr("\"li2014_literal\" is used by no entry")));
 }
 
 TEST(Suite, ShortenedParamsApplyUnlessFull) {

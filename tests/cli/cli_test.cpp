@@ -67,6 +67,10 @@ TEST_F(Cli, BadSuitesExitWith2AndWriteNoReport) {
       {"{\"name\": \"x\", \"controllers\": [\"pid\"], \"plants\": [\"li2014\"], \"references\": [\"step_1um\"], "
        "\"sim\": {\"dt_s\": \"fast\"}}",
        "sim.dt_s: expected a number in s, got string \"fast\""},
+      {"{\"name\": \"x\", \"controllers\": [\"pid\", \"bl_smc\"], \"plants\": [\"li2014\"], \"references\": "
+       "[\"step_1um\"], \"cases\": [{\"controller\": \"pid\", \"plant\": \"li2014\", \"reference\": \"step_1um\"}]}",
+       "controllers[1]: \"bl_smc\" is used by no entry of cases; add a case with \"controller\": \"bl_smc\" or remove it "
+       "from controllers (without cases, every controller runs in the cross product)"},
   };
   int i = 0;
   for (const auto& [text, message] : cases) {
