@@ -33,6 +33,10 @@ struct Subcommand {
 /// Every subcommand, in the order `ctrlbench --help` lists them.
 const std::vector<Subcommand>& subcommands();
 
+/// `option` (of a vector) takes one value each time it is given, never the positional
+/// arguments after it: `--plugin a.so --plugin b.so suite.json`.
+CLI::Option* one_value_per_flag(CLI::Option* option);
+
 /// `--plugin PATH` (repeatable) on a subcommand whose inputs may name plugin entries.
 void add_plugin_option(CLI::App& sub, CliState& state);
 

@@ -42,11 +42,17 @@ const std::vector<Subcommand>& subcommands() {
   return table;
 }
 
+CLI::Option* one_value_per_flag(CLI::Option* option) {
+  // CLI11 lets a vector option take every argument up to the next option, so that
+  // `run --plugin a.so suite.json` loaded suite.json as a plugin and ran no suite.
+  return option->allow_extra_args(false);
+}
+
 void add_plugin_option(CLI::App& sub, CliState& state) {
-  sub.add_option("--plugin", state.plugins,
-                 "load controllers, plants or references from a plugin (a shared library built against the "
-                 "installed ctrlbench SDK); repeatable. Every *.so in the colon-separated directories of "
-                 "CTRLBENCH_PLUGIN_PATH is loaded too");
+  one_value_per_flag(sub.add_option("--plugin", state.plugins,
+                                    "load controllers, plants or references from a plugin (a shared library built "
+                                    "against the installed ctrlbench SDK); one path a flag, repeatable. Every *.so "
+                                    "in the colon-separated directories of CTRLBENCH_PLUGIN_PATH is loaded too"));
 }
 
 void on_parsed(CLI::App& sub, CliState& state, std::function<int(const Registries&)> action) {

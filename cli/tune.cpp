@@ -153,7 +153,8 @@ void add_tune(CLI::App& sub, CliState& state) {
                                        "\"tune\" entry per controller to tune")
       ->required();
   sub.add_option("-o,--output", args->out, "the tuned suite, written atomically")->capture_default_str();
-  sub.add_option("--controller", args->options.controllers, "tune only this controller (label); repeatable");
+  one_value_per_flag(
+      sub.add_option("--controller", args->options.controllers, "tune only this controller (label); repeatable"));
   sub.add_option("--threads", args->options.threads, "simulation threads (default: the cores); the tuned "
                                                      "parameters are bit-identical whatever the count");
   sub.add_option("--tuning", args->tuning, "a tuning block (JSON file) in place of the suite's");

@@ -21,6 +21,7 @@ namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 using Result = ctrlbench::testing::CommandResult;
@@ -78,6 +79,35 @@ TEST(Plugins, ADeclarationThatCannotBeRunIsALoadingError) {
     const Result r = run_ctrlbench("list --plugin " + path);
     EXPECT_EQ(r.code, 2) << path << ": " << r.output;
     EXPECT_THAT(r.output, HasSubstr(message)) << path;
+  }
+}
+
+// `--plugin` takes one path a flag: `run --plugin a.so suite.json` loaded suite.json as a
+// second plugin ("not a loadable shared library") and ran nothing. Every subcommand that
+// takes --plugin, with the positional argument after it.
+TEST(Plugins, PluginTakesOnePathAFlagAndLeavesThePositionalsAlone) {
+  const ctrlbench::testing::ScratchDir scratch("plugin_flag");
+  const fs::path suite = scratch.path() / "suite.json";
+  std::ofstream(suite) << R"({"name": "flag", "controllers": ["test_proportional"], "plants": ["li2014"],
+      "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 1e-5}})";
+  const std::string plugin = std::string(" --plugin ") + PLUGIN_good + " ";
+  const Result run = run_ctrlbench("run" + plugin + suite.string() + " --no-timing -o " + (scratch.path() / "r.json").string());
+  EXPECT_EQ(run.code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("test_proportional/li2014"));
+  const Result list = run_ctrlbench("list" + plugin + "controllers --plugin " + PLUGIN_misbehaving);
+  EXPECT_EQ(list.code, 0) << list.output;
+  EXPECT_THAT(list.output, AllOf(HasSubstr("test_proportional"), HasSubstr("test_crashing")));  // both loaded
+  // The others fail on their positional argument, named as what it is, not as a plugin.
+  const std::pair<std::string, std::string> others[] = {
+      {"tune" + plugin + suite.string(), suite.string() + ": tuning"},
+      {"cost" + plugin + "no_such_controller", "no_such_controller is neither a suite (file or built-in) nor a registered controller"},
+      {"report" + plugin + (scratch.path() / "none.json").string() + " --out " + (scratch.path() / "page").string(),
+       (scratch.path() / "none.json").string()},
+  };
+  for (const auto& [args, message] : others) {
+    const Result r = run_ctrlbench(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.output;
+    EXPECT_THAT(r.output, AllOf(HasSubstr(message), Not(HasSubstr("not a loadable shared library")))) << args;
   }
 }
 
