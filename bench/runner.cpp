@@ -304,7 +304,9 @@ void time_case(CaseOutput& o, const Suite& s, const Case& c, const Registries& r
                const StepClock& clock) {
   auto measure = [&] {
     auto fresh = reg.controllers.create(o.run.controller, case_params(s, c, opt.full).controller);
-    return time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock);
+    Timing t = time_steps(*fresh, o.model, o.run.dt_s, o.inputs, s.timing, s.budget, clock);
+    t.controller_optimized = reg.controllers.get(o.run.controller).optimized;
+    return t;
   };
   try {
     if (!opt.isolate) {

@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/text_checks.hpp"
+#include "framework/build_optimization.hpp"
 #include "framework/params.hpp"
 
 namespace ctrlbench {
@@ -28,10 +30,15 @@ class Registry {
     ParamSpecs specs;
     Factory factory;
     std::string origin = "built-in";
+    /// Whether the code behind `factory` was compiled with optimisation: a plugin's as its
+    /// CTRLBENCH_PLUGIN recorded it (nullopt: a plugin built before that record), a built-in's
+    /// libctrlbench's own (set by add).
+    std::optional<bool> optimized{};
   };
 
   /// Adds an entry; a name that is already registered is an error naming both origins.
   void add(Entry entry) {
+    if (entry.origin == "built-in" && !entry.optimized) entry.optimized = library_built_optimized();
     check_name(entry.name, kind_ + " name from " + entry.origin);
     if (entry.name.find('/') != std::string::npos) {  // as a suite's labels (bench/suite.cpp)
       throw ConfigError(kind_ + " name from " + entry.origin + ": \"" + entry.name +
@@ -50,7 +57,7 @@ class Registry {
   void add_preset(const std::string& base, std::string name, std::string description,
                   const nlohmann::json& defaults) {
     const Entry& b = get(base);
-    Entry e{std::move(name), std::move(description), b.specs, b.factory, b.origin};
+    Entry e{std::move(name), std::move(description), b.specs, b.factory, b.origin, b.optimized};
     for (const auto& [key_binding, value] : defaults.items()) {
       // A named copy for the lambda: clang 14 cannot capture a structured binding.
       const std::string& key = key_binding;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "core/exception_text.hpp"
 #include "plugins/elf_check.hpp"
@@ -43,7 +44,16 @@ void load_plugin(const std::string& path, Registries& registries) {
                       ", this ctrlbench has version " + std::to_string(kPluginAbiVersion) +
                       "; rebuild it against this ctrlbench");
   }
-  Registrar registrar(registries, path);
+  // Absent from a plugin built against headers from before the record: unknown, not unoptimised.
+  using OptimizedFn = int (*)();
+  auto optimized_fn = reinterpret_cast<OptimizedFn>(dlsym(handle, "ctrlbench_plugin_optimized"));
+  std::optional<bool> optimized;
+  try {
+    if (optimized_fn) optimized = optimized_fn() != 0;
+  } catch (...) {
+    throw ConfigError("plugin " + path + ": ctrlbench_plugin_optimized threw: " + current_exception_text());
+  }
+  Registrar registrar(registries, path, optimized);
   try {
     reg(registrar);
   } catch (...) {  // a plugin may throw anything, an int or a type of its own

@@ -10,11 +10,14 @@
 namespace ctrlbench::report {
 namespace {
 
+bool unoptimized(const Run& run) { return run.timing && run.timing->controller_optimized == false; }
+
+// A time, marked '*' where the controller's code was built without optimisation.
 std::string timing_cell(const Run& run, double Timing::*field) {
   if (!run.timing) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f", (*run.timing).*field);
-  return buf;
+  return buf + std::string(unoptimized(run) ? "*" : "");
 }
 
 // A row of cells, each padded to its column's width: the first left-aligned, the rest right.
@@ -72,6 +75,10 @@ void write_summary(std::ostream& os, const Report& r) {
   const RunPerController per_controller = first_run_per_controller(r.runs);
   if (!per_controller.empty()) os << "\nparameters\n";
   for (const auto& [label, run] : per_controller) os << "  " << label << ": " << controller_params_text(*run) << "\n";
+  if (std::any_of(r.runs.begin(), r.runs.end(), unoptimized)) {
+    os << "\n* step() built without optimisation (no __OPTIMIZE__: a plugin built without a build type?): its "
+          "times are not comparable with optimised code; rebuild it with -DCMAKE_BUILD_TYPE=Release\n";
+  }
   if (!r.runs.empty() && r.runs.front().timing) {
     char line[256];
     std::snprintf(line, sizeof line,

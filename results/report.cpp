@@ -64,7 +64,7 @@ void check_as_run(const JsonField& suite) {
 }  // namespace
 
 nlohmann::json to_json(const Timing& t) {
-  return {{"samples", t.samples},     {"min_ns", t.min_ns},         {"p50_ns", t.p50_ns},
+  nlohmann::json j = {{"samples", t.samples},     {"min_ns", t.min_ns},         {"p50_ns", t.p50_ns},
           {"p90_ns", t.p90_ns},       {"p99_ns", t.p99_ns},         {"p999_ns", t.p999_ns},
           {"max_ns", t.max_ns},       {"mean_ns", t.mean_ns},       {"batch_mean_ns", t.batch_mean_ns},
           {"budget_ns", t.budget_ns}, {"meets_budget", t.meets_budget}, {"max_rate_hz", number(t.max_rate_hz)},
@@ -73,6 +73,8 @@ nlohmann::json to_json(const Timing& t) {
           {"sketch_ns", t.sketch_ns}, {"host", t.host}, {"histogram", histogram_json(t.histogram)},
           {"instructions_per_step", t.instructions_per_step},
           {"loop_instructions_per_step", t.loop_instructions_per_step}};
+  if (t.controller_optimized) j["controller_optimized"] = *t.controller_optimized;
+  return j;
 }
 
 Timing timing_from_json(const JsonField& j) {
@@ -104,6 +106,7 @@ Timing timing_from_json(const JsonField& j) {
   if (j.has("histogram") && !j.at("histogram").is_null()) t.histogram = histogram_from_json(j.at("histogram"));
   t.instructions_per_step = j.get_or("instructions_per_step", 0.0);  // 0 in reports that predate it
   t.loop_instructions_per_step = j.get_or("loop_instructions_per_step", 0.0);
+  if (j.has("controller_optimized")) t.controller_optimized = j.at("controller_optimized").get<bool>();
   return t;
 }
 

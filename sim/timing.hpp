@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,10 @@ struct Timing {
   /// them tightly; blind to latency and cache effects, so the wall-time statistics stay.
   double instructions_per_step = 0;
   double loop_instructions_per_step = 0;
+  /// Whether the timed controller's code was compiled with optimisation (Registry::Entry::
+  /// optimized); nullopt where unknown (a plugin built before the SDK recorded it, a report
+  /// that predates the field). An unoptimised step() is not comparable with optimised ones.
+  std::optional<bool> controller_optimized{};
 };
 
 inline constexpr std::size_t kSketchSize = 200;

@@ -5,12 +5,18 @@ foreach(name good no_entry abi_mismatch duplicate misbehaving hostile throwing_r
   target_link_libraries(test_${name}_plugin PRIVATE ctrlbench::sdk ctrlbench_options)
   list(APPEND test_plugin_defs "PLUGIN_${name}=\"$<TARGET_FILE:test_${name}_plugin>\"")
 endforeach()
+# The good plugin again, compiled without optimisation as a plugin project without a build type
+# is: its timing is marked unoptimised.
+add_library(test_unoptimized_plugin MODULE good_plugin.cpp)
+target_link_libraries(test_unoptimized_plugin PRIVATE ctrlbench::sdk ctrlbench_options)
+target_compile_options(test_unoptimized_plugin PRIVATE -O0)
+list(APPEND test_plugin_defs "PLUGIN_unoptimized=\"$<TARGET_FILE:test_unoptimized_plugin>\"")
 
 ctrlbench_test(plugins_tests plugin_loading_test.cpp)
 target_compile_definitions(plugins_tests PRIVATE ${test_plugin_defs} CTRLBENCH_EXE="$<TARGET_FILE:ctrlbench>")
 add_dependencies(plugins_tests ctrlbench test_good_plugin test_no_entry_plugin test_abi_mismatch_plugin
                  test_duplicate_plugin test_misbehaving_plugin test_hostile_plugin test_throwing_register_plugin
-                 test_slash_name_plugin test_bad_default_plugin)
+                 test_slash_name_plugin test_bad_default_plugin test_unoptimized_plugin)
 
 # The microbenchmarks with failing plugins (where they are built).
 if(CTRLBENCH_BUILD_BENCHMARKS)

@@ -32,6 +32,23 @@ if grep -q '"rmse_m": null' "$work/report.json"; then
   exit 1
 fi
 "$work/prefix/bin/ctrlbench" list controllers --plugin "$work/build/libsuper_twisting.so" | grep "super_twisting.*libsuper_twisting.so" > /dev/null
+# Without a build type of its own the project gets the SDK's Release (cmake/ctrlbench-config.cmake.in),
+# and the report says the plugin's step() was optimised.
+mkdir "$work/no_build_type"
+cp "$source_dir/examples/plugin/super_twisting.cpp" "$work/no_build_type/"
+sed '/^if(NOT CMAKE_BUILD_TYPE)/,/^endif()/d' "$source_dir/examples/plugin/CMakeLists.txt" > "$work/no_build_type/CMakeLists.txt"
+! grep -q CMAKE_BUILD_TYPE "$work/no_build_type/CMakeLists.txt"
+cmake -S "$work/no_build_type" -B "$work/build2" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure2.log"
+grep -q "ctrlbench: no CMAKE_BUILD_TYPE set; using Release" "$work/configure2.log"
+cmake --build "$work/build2" > "$work/build2.log"
+"$work/prefix/bin/ctrlbench" run "$source_dir/examples/plugin/suite.json" --filter '^super_twisting/' \
+  --plugin "$work/build2/libsuper_twisting.so" -o "$work/report2.json" > "$work/run2.log" 2>&1 || {
+  cat "$work/run2.log"
+  exit 1
+}
+optimized=$(grep -c '"controller_optimized": true' "$work/report2.json")
+echo "plugin built without a build type: $optimized run(s) timed as optimised"
+test "$optimized" -eq 2
 # The installed microbenchmarks load the plugin too, and say so in --help (where they are built:
 # the sanitizer build turns them off).
 if [ -e "$build_dir/bench/ctrlbench_microbench" ]; then

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 
 #include "../common/ctrlbench_command.hpp"
 #include "../common/scratch_dir.hpp"
+#include "framework/build_optimization.hpp"
 #include "results/report.hpp"
 
 namespace {
@@ -109,6 +111,31 @@ TEST(Plugins, PluginTakesOnePathAFlagAndLeavesThePositionalsAlone) {
     EXPECT_EQ(r.code, 2) << args << ": " << r.output;
     EXPECT_THAT(r.output, AllOf(HasSubstr(message), Not(HasSubstr("not a loadable shared library")))) << args;
   }
+}
+
+// A plugin built without optimisation timed 36 ns where the built-ins' optimised code took 20,
+// unmarked. Its CTRLBENCH_PLUGIN records __OPTIMIZE__; the report and the timing table say it.
+TEST(Plugins, AnUnoptimisedPluginsTimingIsMarked) {
+  const ctrlbench::testing::ScratchDir scratch("unoptimized");
+  const fs::path suite = scratch.path() / "suite.json";
+  std::ofstream(suite) << R"({"name": "opt", "controllers": ["test_proportional", "pid"], "plants": ["li2014"],
+      "references": ["step_1um"], "sim": {"dt_s": 1e-8, "duration_s": 1e-5}, "timing": {"samples": 200, "warmup": 10}})";
+  const auto optimized_of = [&](const char* plugin) {
+    const fs::path report = scratch.path() / "report.json";
+    const Result r = run_ctrlbench("run " + suite.string() + " --plugin " + plugin + " -o " + report.string());
+    EXPECT_EQ(r.code, 0) << r.output;
+    std::map<std::string, std::optional<bool>> out;
+    for (const auto& run : ctrlbench::report::read_report(report).runs) out[run.controller] = run.timing->controller_optimized;
+    out["marked in the table"] = r.output.find("* step() built without optimisation") != std::string::npos;
+    return out;
+  };
+  const auto unoptimized = optimized_of(PLUGIN_unoptimized);
+  EXPECT_EQ(unoptimized.at("test_proportional"), false);
+  EXPECT_EQ(unoptimized.at("pid"), ctrlbench::library_built_optimized());  // the built-ins: libctrlbench's build
+  EXPECT_EQ(unoptimized.at("marked in the table"), true);
+  const auto good = optimized_of(PLUGIN_good);  // built with the flags of libctrlbench
+  EXPECT_EQ(good.at("test_proportional"), ctrlbench::library_built_optimized());
+  EXPECT_EQ(good.at("marked in the table"), !ctrlbench::library_built_optimized());
 }
 
 // A path without a slash names a file of the working directory, and that file is what is
