@@ -80,19 +80,40 @@ Figure timing_cdf(const TimedRuns& timed, const std::function<std::string(const 
 }
 
 std::string timing_cdf_caption(const TimedRuns& timed, double budget_ns) {
+  // Says what the figure has: a log axis, where it ends and why (the data, or the budget line
+  // it is stretched to show), the red line only where there is one.
   const double end = timing_axis_end_ns(timed, budget_ns);
-  char head[200];
-  std::snprintf(head, sizeof head,
-                "Cumulative share of steps of each controller's first timed run, from its histogram (10 bins a "
-                "decade). The axis ends at %.0f ns, the largest p99.9 rounded up to its bin; steps beyond it: ",
+  const double data_end = timing_axis_end_ns(timed, 0.0);
+  const bool histograms = std::all_of(timed.begin(), timed.end(),
+                                      [](const auto& entry) { return entry.second->timing->histogram.total() > 0; });
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "Cumulative share of steps of each controller's first timed run, %s, on a logarithmic time axis "
+                "from 0.5 ns to %.0f ns: ",
+                histograms ? "from its histogram (10 bins a decade)"
+                           : "from its histogram (10 bins a decade), or through its min, p50, p90, p99, p99.9 and max "
+                             "where it has none",
                 end);
-  std::string out = head;
+  std::string out = text;
+  if (end > data_end) {
+    std::snprintf(text, sizeof text, "1.25 times the budget, so that its line shows (the data's end, %.0f ns, ",
+                  data_end);
+    out += text;
+  }
+  out += histograms ? "the largest p99.9 rounded up to its bin" : "the largest p99.9 rounded up to its bin (the max without one)";
+  out += end > data_end ? ")" : "";
+  out += "; steps beyond it: ";
   for (std::size_t k = 0; k < timed.size(); ++k) {
     const Timing& t = *timed[k].second->timing;
     out += (k ? ", " : "") + timed[k].first + " " + std::to_string(steps_beyond(t, end)) + " of " +
            std::to_string(t.samples);
   }
-  return out + ". The red line is the suite's budget.";
+  out += ".";
+  if (std::isfinite(budget_ns) && budget_ns > 0) {
+    std::snprintf(text, sizeof text, " The red line is the suite's budget, %.0f ns.", budget_ns);
+    out += text;
+  }
+  return out;
 }
 
 }  // namespace ctrlbench::report

@@ -33,6 +33,23 @@ TEST(TimingCdf, TheAxisEndsAtTheP999BinAndTheOutliersAreCounted) {
   EXPECT_EQ(steps_beyond(*fast.timing, timing_axis_end_ns(timed, 2000.0)), 10u);
 }
 
+// The caption said the axis ends at the largest p99.9 where a budget had stretched it to 1.25
+// times the budget (the nanopositioner's 10 us against steps of 100 ns), and named a red line
+// that a suite without a budget does not draw.
+TEST(TimingCdf, TheCaptionSaysWhereAndWhyTheAxisEnds) {
+  const report::Run fast = timed_run({{40.0, 9990}, {5e6, 10}});
+  const TimedRuns timed{{"fast", &fast}};
+  const std::string stretched = timing_cdf_caption(timed, 2000.0);
+  EXPECT_NE(stretched.find("logarithmic time axis from 0.5 ns to 2500 ns: 1.25 times the budget"), std::string::npos)
+      << stretched;
+  EXPECT_NE(stretched.find("the data's end, 50 ns, the largest p99.9"), std::string::npos) << stretched;
+  EXPECT_NE(stretched.find("The red line is the suite's budget, 2000 ns."), std::string::npos) << stretched;
+  const std::string by_data = timing_cdf_caption(timed, 0.0);
+  EXPECT_NE(by_data.find("to 50 ns: the largest p99.9 rounded up to its bin;"), std::string::npos) << by_data;
+  EXPECT_EQ(by_data.find("budget"), std::string::npos) << by_data;
+  EXPECT_EQ(by_data.find("red line"), std::string::npos) << by_data;
+}
+
 TEST(TimingCdf, EachCurveIsAStaircaseFromZeroToOne) {
   const report::Run a = timed_run({{12.0, 500}, {25.0, 400}, {300.0, 100}});
   const Figure f = timing_cdf({{"a", &a}}, [](const std::string&) { return std::string("#000000"); }, 2000.0);
