@@ -62,12 +62,16 @@ RunEstimate estimate_run(const Suite& s, const std::vector<Case>& cases, const R
     }
   }
   const bool traces = !opt.traces_dir.empty();
+  e.decimation_auto = s.sim.decimation <= 0;
   double in_flight = 0, held = 0;  // the largest case while simulated, and while awaiting its timing
   double kept = 0;                 // what the trace sink keeps of every case's trace, to the end
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const long long n = steps[i];
     e.steps += n;
-    const double rows = std::ceil(static_cast<double>(n) / trace_decimation(n, s.sim.decimation));
+    const int decimation = trace_decimation(n, s.sim.decimation);
+    e.decimation_min = i == 0 ? decimation : std::min(e.decimation_min, decimation);
+    e.decimation_max = std::max(e.decimation_max, decimation);
+    const double rows = std::ceil(static_cast<double>(n) / decimation);
     const double columns = kTraceColumns + probes[cases[i].controller];
     const double inputs = opt.timing ? static_cast<double>(std::min<long long>(n, static_cast<long long>(s.timing.samples))) *
                                            sizeof(Sample)
@@ -107,7 +111,15 @@ RunLimits machine_limits(long long max_steps, const std::filesystem::path& trace
 
 void write_estimate(std::ostream& os, const RunEstimate& e) {
   os << "estimate: " << e.cases << " case" << (e.cases == 1 ? "" : "s") << ", " << steps_text(static_cast<double>(e.steps))
-     << " steps, peak memory " << bytes_text(e.memory_bytes) << ", traces " << bytes_text(e.trace_bytes) << "\n";
+     << " steps, peak memory " << bytes_text(e.memory_bytes) << ", traces " << bytes_text(e.trace_bytes);
+  if (e.trace_bytes > 0) {  // what a trace file holds of its case: not every step, and the CSV does not say
+    os << ", a row every " << e.decimation_min;
+    if (e.decimation_max != e.decimation_min) os << " to " << e.decimation_max;
+    os << (e.decimation_max == 1 ? " step" : " steps")
+       << (e.decimation_auto ? " (sim.decimation auto: about " + std::to_string(kAutoTraceRows) + " rows a case, an odd stride)"
+                             : std::string(" (sim.decimation)"));
+  }
+  os << "\n";
 }
 
 void check_estimate(const RunEstimate& e, const RunLimits& l) {

@@ -19,6 +19,11 @@ struct RunEstimate {
   double memory_bytes = 0;    ///< peak resident memory of the run, an upper estimate, with
                               ///< what RunOptions::trace_sink keeps of the traces
   double trace_bytes = 0;     ///< CSV written for --traces; 0 without
+  /// A trace keeps one row every this many steps (trace_decimation), the least and the most
+  /// over the cases: one value where the suite sets sim.decimation, a spread where auto picks it
+  /// per case's length.
+  int decimation_min = 0, decimation_max = 0;
+  bool decimation_auto = false;
 };
 
 struct RunLimits {
@@ -36,7 +41,8 @@ RunEstimate estimate_run(const Suite& suite, const std::vector<Case>& cases, con
 /// (its nearest existing ancestor; 0 when `traces_dir` is empty).
 RunLimits machine_limits(long long max_steps, const std::filesystem::path& traces_dir);
 
-/// One line: "estimate: 200 cases, 2e+06 steps, peak memory 61 MB, traces 0 B".
+/// One line: "estimate: 200 cases, 2e+06 steps, peak memory 61 MB, traces 0 B"; with --traces
+/// how many steps a row is ("traces 12 MB, a row every 7 steps (sim.decimation auto)").
 void write_estimate(std::ostream& os, const RunEstimate& estimate);
 
 /// Throws ConfigError naming the figure and its limit when the estimate passes one.

@@ -30,7 +30,6 @@ namespace {
 // Cases simulated together before their timing: what is held of recorded inputs is this many
 // cases' worth per thread, whatever the suite's size.
 constexpr std::size_t kBatchPerThread = 4;
-constexpr long long kTraceRows = 20000;  // rows a case's trace keeps when decimation is auto
 
 struct CaseOutput {
   report::Run run;
@@ -174,7 +173,7 @@ CaseOutput run_case(const Suite& s, const Case& c, const Registries& reg, const 
     if (!trace) return out;  // a shard's share of the samples without sample 0: another shard has the trace
 
     if (!opt.traces_dir.empty()) {
-      const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (report::file_stem(c.id) + ".csv");
+      const std::filesystem::path path = std::filesystem::path(opt.traces_dir) / (c.trace_stem + ".csv");
       std::ostringstream csv;
       trace->write_csv(csv);
       write_file_atomically(path, csv.str());  // never through a planted symlink, never half a file
@@ -331,7 +330,7 @@ void time_case(CaseOutput& o, const Suite& s, const Case& c, const Registries& r
 int trace_decimation(long long steps, int suite_decimation) {
   // Auto decimation is odd: a trace of a signal that alternates every step (a sampled
   // sliding mode's u) then alternates too, instead of aliasing to one of its values.
-  return suite_decimation > 0 ? suite_decimation : static_cast<int>(std::max(1LL, steps / kTraceRows) | 1);
+  return suite_decimation > 0 ? suite_decimation : static_cast<int>(std::max(1LL, steps / kAutoTraceRows) | 1);
 }
 
 unsigned worker_threads(const RunOptions& opt, std::size_t cases) {

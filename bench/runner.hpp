@@ -40,8 +40,11 @@ struct RunOptions {
   double case_timeout_s = 600;  ///< with isolate: a child still running after this is killed
 };
 
+/// Rows a case's trace keeps, about, when the suite leaves sim.decimation to auto (0).
+inline constexpr long long kAutoTraceRows = 20000;
+
 /// One trace row every this many periods: `suite_decimation` if set (> 0), otherwise odd and
-/// about 20 000 rows.
+/// about kAutoTraceRows rows.
 int trace_decimation(long long steps, int suite_decimation);
 
 /// The simulation threads for `cases` cases: `options.threads`, or the cores, at most one a case.

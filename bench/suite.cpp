@@ -9,6 +9,7 @@
 
 #include "core/json_file.hpp"
 #include "core/text_checks.hpp"
+#include "results/report.hpp"
 #include "sim/simulate.hpp"
 
 namespace ctrlbench {
@@ -346,17 +347,23 @@ std::vector<Case> expand_cases(const Suite& s, const std::string& filter) {
     regerror(rc, &re, why, sizeof why);
     throw ConfigError("--filter \"" + filter + "\": not a valid regular expression (" + why + ")");
   }
-  std::vector<Case> out;
+  std::vector<Case> all;
+  std::vector<std::string> trace_keys;  // the id with its seed, one or many
   for (const auto& t : triples) {
     for (std::uint64_t seed : s.sim.seeds) {
       std::string id = s.controllers[t.controller].display() + "/" + s.plants[t.plant].display() + "/" +
                        s.references[t.reference].display();
-      if (s.sim.seeds.size() > 1) {
-        id += '/';
-        id += std::to_string(seed);  // appended in two steps: GCC 12 warns (-Wrestrict) on "/" + string
-      }
-      if (regexec(&re, id.c_str(), 0, nullptr, 0) == 0) out.push_back({id, t.controller, t.plant, t.reference, seed, {}});
+      std::string with_seed = id + '/';
+      with_seed += std::to_string(seed);  // appended in two steps: GCC 12 warns (-Wrestrict) on "/" + string
+      all.push_back({s.sim.seeds.size() > 1 ? with_seed : id, t.controller, t.plant, t.reference, seed, {}, {}});
+      trace_keys.push_back(std::move(with_seed));
     }
+  }
+  const std::vector<std::string> stems = report::distinct_file_stems(trace_keys);
+  std::vector<Case> out;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    all[i].trace_stem = stems[i];
+    if (regexec(&re, all[i].id.c_str(), 0, nullptr, 0) == 0) out.push_back(std::move(all[i]));
   }
   regfree(&re);
   if (out.empty()) {

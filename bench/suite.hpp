@@ -62,6 +62,10 @@ struct Case {
   /// Monte Carlo: the samples this case runs, increasing (a shard's share of them, bench/shard/shard.hpp);
   /// empty: all of the suite's.
   std::vector<std::size_t> samples;
+  /// The name of its trace file (run --traces) without ".csv": controller__plant__reference__seed,
+  /// the seed always there, a '~' hash suffix only where two cases of the suite would share a
+  /// name (report::distinct_file_stems, over every case of the suite, filtered or not).
+  std::string trace_stem;
 };
 
 /// Parses and validates a suite; names are checked against `registries` (unknown names list

@@ -319,10 +319,16 @@ std::string format_metric(const Run& run, std::string_view key, const char* miss
   return out;
 }
 
-std::string file_stem(const std::string& id) {
-  constexpr std::size_t kMaxStemBytes = 160;  // with a suffix and extension, under NAME_MAX (255)
+namespace {
+
+constexpr std::size_t kMaxStemBytes = 160;  // with a suffix and extension, under NAME_MAX (255)
+
+// `id` as a file name: '/' → "__", a character other than a letter, a digit, '-', '_' or '.'
+// (not first) → '_', cut at kMaxStemBytes; `changed` says whether another id could give the
+// same name.
+std::string folded_stem(const std::string& id, bool& changed) {
   std::string out;
-  bool folded = false;
+  changed = false;
   for (char ch : id) {
     if (ch == '/') {
       out += "__";
@@ -330,30 +336,53 @@ std::string file_stem(const std::string& id) {
       out += ch;
     } else {
       out += '_';
-      folded = true;
+      changed = true;
     }
   }
   // "__" stands for '/': an underscore beside another or beside a '/' makes it ambiguous
   // ("a_/b" and "a/_b" both give "a___b").
-  folded = folded || id.find("__") != std::string::npos || id.find("_/") != std::string::npos ||
-           id.find("/_") != std::string::npos;
+  changed = changed || id.find("__") != std::string::npos || id.find("_/") != std::string::npos ||
+            id.find("/_") != std::string::npos;
   if (!out.empty() && out[0] == '.') {  // no hidden file, no name "." or ".."
     out[0] = '_';
-    folded = true;
+    changed = true;
   }
   if (out.size() > kMaxStemBytes) {
     out.resize(kMaxStemBytes);
-    folded = true;
+    changed = true;
   }
-  if (folded) {
-    // FNV-1a (64 bit) of the id itself: distinct ids keep distinct names. '~' is never in an
-    // unfolded name, so a folded one cannot take an unfolded one's place.
-    std::uint64_t h = 14695981039346656037ull;
-    for (const unsigned char ch : id) h = (h ^ ch) * 1099511628211ull;
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-    out += '~';
-    out.append(hex, 12);
+  return out;
+}
+
+// '~' and 12 hex digits of the FNV-1a (64 bit) hash of the id itself: distinct ids keep
+// distinct names. '~' is never in a folded name, so a suffixed one cannot take another's place.
+std::string hash_suffix(const std::string& id) {
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char ch : id) h = (h ^ ch) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  std::string out = "~";  // appended: GCC 12 warns (-Wrestrict) on "~" + string
+  return out.append(hex, 12);
+}
+
+}  // namespace
+
+std::string file_stem(const std::string& id) {
+  bool changed = false;
+  std::string out = folded_stem(id, changed);
+  return changed ? out + hash_suffix(id) : out;
+}
+
+std::vector<std::string> distinct_file_stems(const std::vector<std::string>& ids) {
+  std::vector<std::string> out;
+  std::map<std::string, std::size_t> uses;
+  for (const std::string& id : ids) {
+    bool changed = false;
+    out.push_back(folded_stem(id, changed));
+    ++uses[out.back()];
+  }
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (uses[out[i]] > 1) out[i] += hash_suffix(ids[i]);
   }
   return out;
 }

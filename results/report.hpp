@@ -95,6 +95,10 @@ std::string format_metric(const Run& run, std::string_view key, const char* miss
 /// 160 bytes) could make two ids one name ("a b" and "a_b"), '~' and 12 hex digits of the id's
 /// hash follow, so distinct ids keep distinct files.
 std::string file_stem(const std::string& id);
+/// The file names of a set of ids (a suite's trace files): each id folded as file_stem folds it,
+/// and only where two ids of the set fold to one name do those get the '~' and hash suffix.
+/// Distinct ids (of at most 160 bytes folded) keep distinct names.
+std::vector<std::string> distinct_file_stems(const std::vector<std::string>& ids);
 
 /// Writes `r` to a temporary file beside `path` and renames it over `path`: a failure leaves
 /// either the old file or none, never half a report.

@@ -200,6 +200,8 @@ TEST(Runner, ATraceSinkIsHandedEachCasesTraceInProcessAndFromAnIsolatedChild) {
   opt.trace_sink = &isolated;
   run_suite(s, reg, opt, quiet);
   ASSERT_EQ(in_process.traces.size(), 4u);  // not the throwing controller's two cases
+  std::map<std::string, std::string> trace_file;  // id → the name --traces gives its CSV
+  for (const Case& c : expand_cases(s, "")) trace_file[c.id] = c.trace_stem + ".csv";
   for (const report::Run& run : r.runs) {
     const auto it = in_process.traces.find(run.id);
     if (run.status == "error") {
@@ -210,7 +212,7 @@ TEST(Runner, ATraceSinkIsHandedEachCasesTraceInProcessAndFromAnIsolatedChild) {
     ASSERT_NE(it, in_process.traces.end()) << run.id;
     const Trace& t = it->second;
     // The trace as --traces writes it, probes included, and the same from the child.
-    EXPECT_EQ(csv_of(t), read_text(scratch.path() / (report::file_stem(run.id) + ".csv"))) << run.id;
+    EXPECT_EQ(csv_of(t), read_text(scratch.path() / trace_file.at(run.id))) << run.id;
     const Trace& from_child = isolated.traces.at(run.id);
     EXPECT_EQ(csv_of(from_child), csv_of(t)) << run.id;
     EXPECT_EQ(from_child.probe_names, t.probe_names) << run.id;
@@ -279,7 +281,7 @@ TEST(Runner, AutoDecimationKeepsASignalThatAlternatesEveryPeriodAlternating) {
                             {"sim", {{"dt_s", 1e-8}, {"duration_s", 4.4e-4}}}};
   const report::Report r = run(j, 1, false, dir.string());
   ASSERT_EQ(r.runs.at(0).status, "ok");
-  const std::vector<double> u = u_column(dir / (report::file_stem(r.runs[0].id) + ".csv"));
+  const std::vector<double> u = u_column(dir / "alternating_test__linear2__step_1um__0.csv");
   ASSERT_GT(u.size(), 10000u);
   ASSERT_LT(u.size(), 20000u);  // decimated
   for (std::size_t i = 1; i < u.size(); ++i) ASSERT_LT(u[i] * u[i - 1], 0.0) << "row " << i;

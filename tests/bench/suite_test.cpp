@@ -136,6 +136,28 @@ TEST(Suite, ExplicitCasesReferToEntries) {
   EXPECT_THAT(error_of(j), AllOf(HasSubstr("cases[0].controller"), HasSubstr("\"tsm\" is not in the suite")));
 }
 
+// A trace file's name: the seed always (it appeared only with two seeds or more), a hash suffix
+// only for a clash within the suite (a '+' alone got one), the same whatever --filter keeps.
+TEST(Suite, TraceFileNamesFollowOneRule) {
+  auto j = minimal();
+  j["controllers"] = {{{"name", "pid"}, {"label", "pid+ff"}}, "bl_smc"};
+  const auto one_seed = expand_cases(parse_suite(j, "s.json", reg()), "");
+  ASSERT_EQ(one_seed.size(), 2u);
+  EXPECT_EQ(one_seed[0].id, "pid+ff/li2014/step_1um");
+  EXPECT_EQ(one_seed[0].trace_stem, "pid_ff__li2014__step_1um__0");
+  EXPECT_EQ(one_seed[1].trace_stem, "bl_smc__li2014__step_1um__0");
+  j["sim"] = {{"seeds", {3, 4}}};
+  const auto two_seeds = expand_cases(parse_suite(j, "s.json", reg()), "");
+  EXPECT_EQ(two_seeds[1].trace_stem, "pid_ff__li2014__step_1um__4");
+  j["controllers"] = {{{"name", "pid"}, {"label", "pid+ff"}}, {{"name", "pid"}, {"label", "pid ff"}}};
+  const auto clash = expand_cases(parse_suite(j, "s.json", reg()), "");
+  EXPECT_EQ(clash[0].trace_stem.substr(0, 28), "pid_ff__li2014__step_1um__3~");
+  EXPECT_NE(clash[0].trace_stem, clash[2].trace_stem);
+  const auto filtered = expand_cases(parse_suite(j, "s.json", reg()), "pid\\+ff");
+  ASSERT_EQ(filtered.size(), 2u);
+  EXPECT_EQ(filtered[0].trace_stem, clash[0].trace_stem);  // the suite's names, not the filter's
+}
+
 // A controller listed and forgotten in `cases` ran nowhere, silently, exit 0: now the entry and
 // the two ways out are named. Plants and references alike.
 TEST(Suite, ExplicitCasesUseEveryEntry) {

@@ -161,6 +161,7 @@ TEST_F(Cli, RunsASuiteWritesTheReportAndTraces) {
   const Result r = run_ctrlbench("run " + suite + " --threads 2 -o " + report() + " --traces " + scratch_.file("traces"));
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_THAT(r.output, AllOf(HasSubstr("step_1um"), HasSubstr("pid/li2014"), HasSubstr("[2/2]")));
+  EXPECT_THAT(r.output, HasSubstr(", a row every 7 steps (sim.decimation)\n"));  // what a trace holds, said
 
   const auto rep = ctrlbench::report::read_report(report());
   ASSERT_EQ(rep.runs.size(), 2u);
@@ -176,13 +177,13 @@ TEST_F(Cli, RunsASuiteWritesTheReportAndTraces) {
     EXPECT_EQ(run.timing->samples, 500u);
   }
 
-  // One trace a case, named by its id, and nothing else.
+  // One trace a case, named by its id and its seed (one seed or many), and nothing else.
   std::set<std::string> files;
   for (const auto& f : fs::directory_iterator(scratch_.path() / "traces")) files.insert(f.path().filename().string());
-  EXPECT_EQ(files, (std::set<std::string>{"pid__li2014__step_1um.csv", "bl_smc__li2014__step_1um.csv"}));
+  EXPECT_EQ(files, (std::set<std::string>{"pid__li2014__step_1um__0.csv", "bl_smc__li2014__step_1um__0.csv"}));
   for (const std::string& controller : {std::string("pid"), std::string("bl_smc")}) {
     SCOPED_TRACE(controller);
-    std::ifstream in(scratch_.path() / "traces" / (controller + "__li2014__step_1um.csv"));
+    std::ifstream in(scratch_.path() / "traces" / (controller + "__li2014__step_1um__0.csv"));
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);) lines.push_back(line);
     ASSERT_FALSE(lines.empty());

@@ -185,5 +185,30 @@ TEST(Report, FileStemsOfDistinctIdsAreDistinctSafeAndBounded) {
   }
 }
 
+// Trace files: a label with a '+' got a hash suffix although no other case had its name. A set
+// of ids keeps its folded names, and only the ids whose names clash get the suffix.
+TEST(Report, DistinctFileStemsSuffixOnlyTheIdsThatClash) {
+  EXPECT_EQ(distinct_file_stems({"pid+ff/li2014/step_1um/0", "pid/li2014/step_1um/0"}),
+            (std::vector<std::string>{"pid_ff__li2014__step_1um__0", "pid__li2014__step_1um__0"}));
+  const std::vector<std::string> ids = {
+      "a b/p/r", "a_b/p/r", "a+b/p/r", "a.b/p/r", "a/b/p/r", "a__b/p/r", "a_/b/p/r", "a/_b/p/r", "a___b/p/r",
+      "../../etc/p/r", std::string(300, 'x') + "/p/r", std::string(300, 'x') + "/p/r2", "only+one/p/r"};
+  const std::vector<std::string> stems = distinct_file_stems(ids);
+  ASSERT_EQ(stems.size(), ids.size());
+  EXPECT_EQ(std::set<std::string>(stems.begin(), stems.end()).size(), ids.size());  // distinct ids, distinct names
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    EXPECT_LE(stems[i].size() + std::string(".csv").size(), 255u) << ids[i];
+    EXPECT_NE(stems[i].substr(0, 1), ".") << ids[i];
+  }
+  EXPECT_EQ(stems[0].substr(0, 10), "a_b__p__r~");  // "a b", "a_b" and "a+b" share a_b__p__r: each suffixed
+  EXPECT_EQ(stems[1].substr(0, 10), "a_b__p__r~");
+  EXPECT_EQ(stems[2].substr(0, 10), "a_b__p__r~");
+  EXPECT_EQ(stems[3], "a.b__p__r");          // "a.b" clashes with nothing
+  EXPECT_EQ(stems[4].substr(0, 11), "a__b__p__r~");  // "a/b" and "a__b" share a__b__p__r:
+  EXPECT_EQ(stems[5].substr(0, 11), "a__b__p__r~");  // both are suffixed
+  EXPECT_EQ(stems[9], "_.__..__etc__p__r");  // folded, not hidden, and alone: no suffix
+  EXPECT_EQ(stems.back(), "only_one__p__r");
+}
+
 }  // namespace
 }  // namespace ctrlbench::report
