@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "reports/monte_carlo_summary.hpp"
 #include "reports/run_table.hpp"
 
 namespace ctrlbench::report {
@@ -75,6 +76,7 @@ void write_summary(std::ostream& os, const Report& r) {
   const RunPerController per_controller = first_run_per_controller(r.runs);
   if (!per_controller.empty()) os << "\nparameters\n";
   for (const auto& [label, run] : per_controller) os << "  " << label << ": " << controller_params_text(*run) << "\n";
+  write_monte_carlo_summary(os, r);
   if (std::any_of(r.runs.begin(), r.runs.end(), unoptimized)) {
     os << "\n* step() built without optimisation (no __OPTIMIZE__: a plugin built without a build type?): its "
           "times are not comparable with optimised code; rebuild it with -DCMAKE_BUILD_TYPE=Release\n";
