@@ -10,7 +10,7 @@ const std::vector<BuiltinSuite>& builtin_suites() {
     std::vector<BuiltinSuite> out;
     for (const char* text : kBuiltinSuiteTexts) {
       nlohmann::json j = parse_json_text(text, "a built-in suite", kConfigJsonLimits);
-      out.push_back({j.at("name").get<std::string>(), j.value("description", std::string()), std::move(j)});
+      out.push_back({j.at("name").get<std::string>(), j.value("description", std::string()), std::move(j), text});
     }
     return out;
   }();

@@ -13,6 +13,7 @@ struct BuiltinSuite {
   std::string name;
   std::string description;
   nlohmann::json json;
+  std::string text;  ///< the file of suites/ as shipped, its keys in their order (`ctrlbench show`)
 };
 
 /// li2014 (the default) and the others of suites/, by name.

@@ -53,5 +53,6 @@ void add_report(CLI::App& sub, CliState& state);
 void add_list(CLI::App& sub, CliState& state);
 void add_tune(CLI::App& sub, CliState& state);
 void add_export(CLI::App& sub, CliState& state);
+void add_show(CLI::App& sub, CliState& state);
 
 }  // namespace ctrlbench::cli

@@ -38,6 +38,7 @@ const std::vector<Subcommand>& subcommands() {
        "for pandas, R or a spreadsheet",
        add_export},
       {"list", "list registered controllers, plants, references and built-in suites", add_list},
+      {"show", "print a built-in suite as JSON, to copy into a suite file of one's own and edit", add_show},
   };
   return table;
 }

@@ -337,7 +337,13 @@ std::string describe_params(const ParamSpecs& specs) {
     if (s.type == ParamType::number || s.type == ParamType::integer) {
       os << "  range " << s.range.to_string();
     }
-    if (s.tune) os << "  tune " << s.tune->to_string();
+    // What a suite's "tune" block may do with it (docs/tuning.md): only numbers are searched,
+    // "declared" takes the declared range, any other number needs its min and max.
+    if (s.tune) {
+      os << "  tunable, declared range " << s.tune->to_string();
+    } else {
+      os << (s.type == ParamType::number ? "  tunable (no declared range: give min and max)" : "  not tunable");
+    }
     os << "\n      " << s.description << "\n";
   }
   return os.str();

@@ -293,6 +293,24 @@ TEST_F(Cli, ListsSuitesAndParameters) {
   EXPECT_THAT(suites.output, AllOf(HasSubstr("li2014"), HasSubstr("reproduction")));
   const Result params = run_ctrlbench("list --params bl_smc");
   EXPECT_THAT(params.output, AllOf(HasSubstr("phi"), HasSubstr("m/s"), HasSubstr("range (0, inf)")));
+  const Result pid = run_ctrlbench("list --params pid");
+  EXPECT_THAT(pid.output, AllOf(HasSubstr("kp  (number, V/m)  default 3537700000.0  range [0, inf)  tunable, declared "
+                                          "range [100, 1e+11] log"),
+                                HasSubstr("feedforward  (boolean)  default false  not tunable")));
+}
+
+// `show` prints a built-in suite as shipped, to copy and edit; an unknown name lists the known.
+TEST_F(Cli, ShowPrintsABuiltInSuiteAsItsFile) {
+  const Result shown = run_ctrlbench("show nanopositioner_hand");
+  ASSERT_EQ(shown.code, 0) << shown.output;
+  std::ifstream file(std::string(CTRLBENCH_SOURCE_DIR) + "/suites/nanopositioner_hand.json");
+  const std::string text((std::istreambuf_iterator<char>(file)), {});
+  EXPECT_EQ(shown.output, text);
+  const std::string copy = write("copy.json", shown.output);
+  EXPECT_EQ(ctrlbench::load_suite(copy, ctrlbench::builtin_registries()).name, "nanopositioner_hand");  // it runs
+  const Result unknown = run_ctrlbench("show nanopositioner_typo");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_THAT(unknown.output, AllOf(HasSubstr("no built-in suite named 'nanopositioner_typo'"), HasSubstr("li2014")));
 }
 
 // Each exit code of `compare` for its cause (docs/cli.md, compare): 0 nothing regressed,

@@ -124,7 +124,12 @@ TEST(Params, ATuningRangeIsDeclaredOnlyInsideTheAllowedOneAndListed) {
   const ParamSpec kp = ParamSpec::number("kp", 1.0, "V/m", Range::non_negative(), "gain").tunable(1e2, 1e8, TuneScale::log);
   ASSERT_TRUE(kp.tune.has_value());
   EXPECT_EQ(kp.tune->to_string(), "[100, 1e+08] log");
-  EXPECT_THAT(describe_params({kp}), HasSubstr("tune [100, 1e+08] log"));
+  EXPECT_THAT(describe_params({kp}), HasSubstr("tunable, declared range [100, 1e+08] log"));
+  // Every parameter says whether a tuner may search it: a number without a declared range only
+  // with a range given, anything else never.
+  EXPECT_THAT(describe_params({ParamSpec::number("tau", 1.0, "s", Range::positive(), "t")}),
+              HasSubstr("tunable (no declared range: give min and max)"));
+  EXPECT_THAT(describe_params({ParamSpec::boolean("ff", false, "f")}), HasSubstr("(boolean)  default false  not tunable"));
   EXPECT_FALSE(specs()[0].tune.has_value());
   auto bad = [](double lo, double hi, TuneScale s) {
     return [=] { (void)ParamSpec::number("x", 1.0, "", Range::non_negative(), "x").tunable(lo, hi, s); };
