@@ -34,8 +34,8 @@ const std::vector<Subcommand>& subcommands() {
        "(exit 1 when a tuning found nothing feasible)",
        add_tune},
       {"export",
-       "write a report as a tidy CSV, one row per run and Monte Carlo sample (ids, drawn parameters, metrics), "
-       "for pandas, R or a spreadsheet",
+       "write a report as a tidy CSV, one row per run, Monte Carlo sample and metric (ids, labels, drawn "
+       "parameters, metric, unit, value), for pandas, R or a spreadsheet",
        add_export},
       {"list", "list registered controllers, plants, references and built-in suites", add_list},
       {"show", "print a built-in suite as JSON, to copy into a suite file of one's own and edit", add_show},

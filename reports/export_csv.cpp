@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "core/csv_cell.hpp"
 
@@ -17,51 +19,66 @@ std::string number(double v) {
   return buf;
 }
 
+// Every drawn parameter of the report, in name order: a column each.
+std::set<std::string> drawn_parameters(const Report& r) {
+  std::set<std::string> out;
+  for (const Run& run : r.runs) {
+    if (!run.samples) continue;
+    for (const auto& [name, values] : run.samples->drawn) out.insert(name);
+  }
+  return out;
+}
+
+// The cells of one run and sample up to the metric: ids, labels, seed, sample, status and the
+// drawn parameters (`sample` < 0: a run of the nominal plant, no sample, nothing drawn).
+std::string sample_cells(const Run& run, long long sample, const std::set<std::string>& drawn) {
+  const std::vector<std::string> labels = id_parts(run.id);
+  const auto label = [&](std::size_t i) { return csv_text_cell(i < labels.size() ? labels[i] : std::string()); };
+  std::string out = csv_text_cell(run.id) + "," + label(0) + "," + csv_text_cell(run.controller) + "," + label(1) +
+                    "," + csv_text_cell(run.plant) + "," + label(2) + "," + csv_text_cell(run.reference) + "," +
+                    std::to_string(run.seed) + ",";
+  if (sample < 0) {
+    out.append(",").append(csv_text_cell(run.status));  // append: GCC 12 warns (-Wrestrict) on "," + string
+    for (std::size_t i = 0; i < drawn.size(); ++i) out += ",";
+    return out;
+  }
+  const auto i = static_cast<std::size_t>(sample);
+  out.append(std::to_string(sample)).append(",").append(csv_text_cell(run.samples->status[i]));
+  for (const std::string& name : drawn) {
+    const auto it = run.samples->drawn.find(name);
+    out.append(",").append(it == run.samples->drawn.end() ? std::string() : number(it->second[i]));
+  }
+  return out;
+}
+
+// One row per metric of `values` after the sample's cells; one row without a metric where
+// there is none (a run that failed before any), so that no run or sample goes missing.
+void write_metric_rows(std::ostream& os, const std::string& cells, const std::map<std::string, double>& values) {
+  if (values.empty()) os << cells << ",,,\n";
+  for (const auto& [name, value] : values) {
+    const MetricInfo* info = find_metric(name);
+    os << cells << "," << csv_text_cell(name) << "," << csv_text_cell(info ? std::string(info->unit) : std::string())
+       << "," << number(value) << "\n";
+  }
+}
+
 }  // namespace
 
 void write_csv(std::ostream& os, const Report& r) {
-  std::set<std::string> drawn, metrics;
-  for (const Run& run : r.runs) {
-    if (run.samples) {
-      for (const auto& [k, v] : run.samples->drawn) drawn.insert(k);
-      for (const auto& [k, v] : run.samples->metrics) metrics.insert(k);
-    } else {
-      for (const auto& [k, v] : run.metrics) metrics.insert(k);
-    }
-  }
-  os << "id,controller,plant,reference,seed,sample,status";
-  for (const auto& k : drawn) os << "," << csv_text_cell("drawn." + k);
-  for (const auto& k : metrics) os << "," << csv_text_cell(k);
-  os << "\n";
-  auto ids = [&](const Run& run) {
-    os << csv_text_cell(run.id) << "," << csv_text_cell(run.controller) << "," << csv_text_cell(run.plant) << "," << csv_text_cell(run.reference) << ","
-       << run.seed << ",";
-  };
+  const std::set<std::string> drawn = drawn_parameters(r);
+  os << "id,controller_label,controller,plant_label,plant,reference_label,reference,seed,sample,status";
+  for (const std::string& name : drawn) os << "," << csv_text_cell("drawn." + name);
+  os << ",metric,unit,value\n";
   for (const Run& run : r.runs) {
     if (!run.samples) {
-      ids(run);
-      os << "," << csv_text_cell(run.status);
-      for (std::size_t i = 0; i < drawn.size(); ++i) os << ",";
-      for (const auto& k : metrics) {
-        const auto it = run.metrics.find(k);
-        os << "," << (it == run.metrics.end() ? "" : number(it->second));
-      }
-      os << "\n";
+      write_metric_rows(os, sample_cells(run, -1, drawn), run.metrics);
       continue;
     }
     const SampleSet& s = *run.samples;
     for (std::size_t i = 0; i < s.status.size(); ++i) {
-      ids(run);
-      os << i << "," << csv_text_cell(s.status[i]);
-      for (const auto& k : drawn) {
-        const auto it = s.drawn.find(k);
-        os << "," << (it == s.drawn.end() ? "" : number(it->second[i]));
-      }
-      for (const auto& k : metrics) {
-        const auto it = s.metrics.find(k);
-        os << "," << (it == s.metrics.end() ? "" : number(it->second[i]));
-      }
-      os << "\n";
+      std::map<std::string, double> values;
+      for (const auto& [name, per_sample] : s.metrics) values[name] = per_sample[i];
+      write_metric_rows(os, sample_cells(run, static_cast<long long>(i), drawn), values);
     }
   }
 }

@@ -1,5 +1,5 @@
 // ctrlbench export as a user runs it: a small Monte Carlo suite run, its report exported as
-// CSV and read back, a row per run and sample holding the report's values bit for bit.
+// CSV and read back, a row per run, sample and metric holding the report's values bit for bit.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -27,7 +27,7 @@ double cell_value(const std::string& cell) { return cell.empty() ? std::nan("") 
 
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
-TEST(ExportCli, ARowPerRunAndSampleWithTheReportsValues) {
+TEST(ExportCli, ARowPerRunSampleAndMetricWithTheReportsValues) {
   const ctrlbench::testing::ScratchDir scratch("export_cli");
   const fs::path& dir = scratch.path();
   constexpr int kSamples = 6;
@@ -49,8 +49,10 @@ TEST(ExportCli, ARowPerRunAndSampleWithTheReportsValues) {
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
   ASSERT_TRUE(column.count("drawn.a0"));
-  ASSERT_TRUE(column.count("rmse_m"));
-  std::size_t rows = 0, values = 0;
+  ASSERT_TRUE(column.count("controller_label"));
+  ASSERT_TRUE(column.count("metric"));
+  std::size_t rows = 0;
+  std::map<std::pair<std::string, std::size_t>, std::size_t> metrics_of;  // (id, sample) → its metric rows
   while (std::getline(is, line)) {
     const std::vector<std::string> row = ctrlbench::testing::csv_fields(line);
     ASSERT_EQ(row.size(), header.size()) << line;
@@ -62,16 +64,20 @@ TEST(ExportCli, ARowPerRunAndSampleWithTheReportsValues) {
     const auto i = static_cast<std::size_t>(std::stoul(row[column.at("sample")]));
     ASSERT_LT(i, s.status.size());
     EXPECT_EQ(row[column.at("controller")], run->controller);
+    EXPECT_EQ(row[column.at("controller_label")], ctrlbench::report::id_parts(run->id)[0]);
     EXPECT_EQ(row[column.at("status")], s.status[i]);
     EXPECT_EQ(cell_value(row[column.at("drawn.a0")]), s.drawn.at("a0")[i]);  // 17 digits: the same double
-    for (const auto& [name, per_sample] : s.metrics) {
-      ASSERT_TRUE(column.count(name)) << name;
-      EXPECT_TRUE(same(cell_value(row[column.at(name)]), per_sample[i])) << name << " of " << row[0] << " sample " << i;
-      ++values;
-    }
+    const std::string& name = row[column.at("metric")];
+    ASSERT_TRUE(s.metrics.count(name)) << name;
+    EXPECT_TRUE(same(cell_value(row[column.at("value")]), s.metrics.at(name)[i])) << name << " of " << row[0] << " sample " << i;
+    ++metrics_of[{row[0], i}];
   }
-  EXPECT_EQ(rows, r.runs.size() * kSamples);
-  EXPECT_GT(values, rows * 10);  // every metric of every sample was checked, not a few
+  // One row per run, sample and metric: every metric of every sample, none twice.
+  std::size_t expected = 0;
+  for (const auto& run : r.runs) expected += run.samples->metrics.size() * kSamples;
+  EXPECT_EQ(rows, expected);
+  EXPECT_EQ(metrics_of.size(), r.runs.size() * kSamples);
+  EXPECT_GT(rows, r.runs.size() * kSamples * 10);  // every metric of every sample was checked, not a few
 
   // Standard output gives the same table; a missing report is a usage error.
   const auto to_stdout = run_ctrlbench("export " + scratch.file("r.json"));
