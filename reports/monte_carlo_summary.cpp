@@ -142,7 +142,7 @@ void write_monte_carlo_summary(std::ostream& os, const Report& r) {
   // The interval's method and level, said once for the tables above and the rankings below.
   os << "\nMonte Carlo: a table cell is the mean over the K of N samples that ended ok with a value, its "
         "interval and n=K/N; a ranking below orders the controllers by the median over the same samples, with "
-        "its interval. Intervals [lo, hi]: 95 % percentile bootstrap ("
+        "its interval. Intervals [lo, hi]: 95 % BCa bootstrap ("
      << stats::kBootstrapResamples << " resamples), not symmetric; none below " << stats::kMinIntervalN
      << " values (n too small).\n";
   for (const auto& runs : groups) write_group(os, r, runs);

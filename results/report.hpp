@@ -87,7 +87,7 @@ std::string reference_label(const Run& run);
 std::string row_label(const Run& run);
 /// A metric of `run` scaled and formatted as the metric table says, or `missing` where it
 /// does not apply or has no value: the cells of the summary and of the HTML tables. A Monte
-/// Carlo run's mean is followed by its percentile-bootstrap 95 % interval as "[lo, hi]" (not
+/// Carlo run's mean is followed by its BCa bootstrap 95 % interval as "[lo, hi]" (not
 /// symmetric: a "±" would misstate it) and "n=K/N", the samples it stands on.
 std::string format_metric(const Run& run, std::string_view key, const char* missing = "-");
 

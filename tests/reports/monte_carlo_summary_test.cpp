@@ -68,7 +68,7 @@ TEST(MonteCarloSummary, RanksByTheMedianWithItsIntervalAndNAndPrintsTheWinRates)
   const auto fast_row = verdict.substr(verdict.find("\n    fast  "), 40);
   EXPECT_THAT(fast_row, HasSubstr("95 %")) << verdict;
   // The interval's method and level, once for the whole view, and no "±".
-  const std::string method = "Intervals [lo, hi]: 95 % percentile bootstrap (2000 resamples), not symmetric";
+  const std::string method = "Intervals [lo, hi]: 95 % BCa bootstrap (2000 resamples), not symmetric";
   ASSERT_NE(text.find(method), std::string::npos) << text;
   EXPECT_EQ(text.find(method), text.rfind(method));
   EXPECT_THAT(text, Not(HasSubstr("\u00b1")));

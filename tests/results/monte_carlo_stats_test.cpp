@@ -88,7 +88,7 @@ TEST(Paired, AWinRateCountsTiesInItsDenominator) {
   EXPECT_EQ(j.at("ise").at("a_win_rate").get<double>(), 0.0);
 }
 
-// On a large sample the percentile bootstrap of the mean is the normal approximation: each
+// On a large sample the (BCa) bootstrap of the mean is the normal approximation: each
 // half-width (not only their sum) is 1.96 s/√n, the 95 % level's quantile, and the median's is
 // √(π/2) times that for normal data (its asymptotic variance, π σ²/2n). The sample is the
 // normal quantiles at (i − 0.5)/n: symmetric about 0 and with s within 0.1 % of 1. The
