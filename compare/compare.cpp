@@ -12,6 +12,7 @@
 
 #include "compare/judging.hpp"
 #include "compare/sample_tests.hpp"
+#include "core/stats/statistics.hpp"
 
 namespace ctrlbench::report {
 using judging::judged_value;
@@ -173,6 +174,12 @@ void check_samples(const Run& r, const char* which, Comparison& c) {
   const SampleSet& s = *r.samples;
   if (s.status.empty()) {
     c.problems.push_back(r.id + ": the Monte Carlo run of the " + which + " has no samples: nothing to judge");
+  } else if (s.status.size() < stats::kMinIntervalN) {
+    // Its values are too few for any value test (compare/sample_tests.hpp): it would pass on
+    // the failure rate alone.
+    c.problems.push_back(r.id + ": the Monte Carlo run of the " + which + " has " + std::to_string(s.status.size()) +
+                         " samples, fewer than " + std::to_string(stats::kMinIntervalN) +
+                         ": no metric's values can be judged (raise uncertainty.samples)");
   } else if (std::count(s.status.begin(), s.status.end(), "ok") > 0 && !has_sample_values(s)) {
     c.problems.push_back(r.id + ": every metric of every ok sample is null in the " + which + ": nothing to judge");
   }

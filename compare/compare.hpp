@@ -8,9 +8,11 @@
 /// same binary does not alarm. Instruction counts (`ctrlbench cost`) are exact for one binary
 /// and get a tight relative tolerance (+2 % by default): the speed gate that a CI runner's
 /// noise cannot trip. Each alarm says which of the three kinds fired. A Monte Carlo run
-/// (schema 2) is judged on its samples: a metric regresses when the (1 − alpha) interval of
-/// its mean's shift excludes 0 and the shift exceeds the tolerance, the interval paired when
-/// both reports drew the same samples and Welch's otherwise (core/stats/shift.hpp).
+/// (schema 2) is judged on its samples (compare/sample_tests.hpp): its values by a t test,
+/// paired when both reports drew the same samples and Welch's otherwise, its shares (failed,
+/// with a value) by an exact test, all its tests corrected together (Holm by default); a
+/// metric regresses when its corrected p is below its rule's alpha and the shift exceeds the
+/// tolerance.
 
 #include <map>
 #include <ostream>
@@ -33,7 +35,8 @@ struct Rule {
   double rel_tol = 1e-6;     ///< accuracy: |new − base| ≤ max(abs_tol, rel_tol·|base|) is no change
   double abs_tol = 0.0;
   double alpha = 1e-3;       ///< timing: significance of the Mann-Whitney test; Monte Carlo
-                             ///< accuracy: the shift's interval has level 1 − alpha
+                             ///< accuracy: a test rejects when its corrected p is below it (the
+                             ///< shift's interval, uncorrected, has level 1 − alpha)
   double min_effect = 0.2;   ///< timing: and a mean ratio beyond 1 ± min_effect
 };
 

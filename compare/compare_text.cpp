@@ -77,8 +77,9 @@ std::string rule_words(const std::string& rule) {
 
 std::string correction_words(stats::Correction c) {
   switch (c) {
-    case stats::Correction::holm: return "Holm's step-down correction (family-wise error at most the rule's alpha)";
-    case stats::Correction::benjamini_hochberg: return "Benjamini-Hochberg (false discovery rate at most the rule's alpha)";
+    case stats::Correction::holm: return "Holm's step-down correction (family-wise error at most the largest rule alpha)";
+    case stats::Correction::benjamini_hochberg:
+      return "Benjamini-Hochberg (false discovery rate at most the largest rule alpha)";
     case stats::Correction::none: return "no correction (each test at its rule's alpha alone)";
   }
   return "?";
@@ -98,7 +99,8 @@ void write_monte_carlo_note(std::ostream& os, const Comparison& c, bool md) {
      << " unpaired. " << total << " test(s)" << (by_rule.empty() ? "" : " (" + by_rule + ")") << ", judged together by "
      << correction_words(c.correction) << "; a change must also exceed its tolerance. " << c.within_noise
      << " change(s) beyond tolerance were not significant. " << c.too_few_values << " metric(s) had fewer than "
-     << stats::kMinIntervalN << " values a side: no value test (the share of samples with a value was tested)."
+     << stats::kMinIntervalN << " values a side: no value test (where an ok sample lacked a value, the share "
+        "with one was tested)."
      << (md ? "*" : "") << "\n\n";
 }
 

@@ -44,7 +44,9 @@ Test proportion_test(const std::string& id, const std::string& metric, const Rul
   const Direction d = rule.direction == Direction::informational ? Direction::informational
                       : higher_is_better                         ? Direction::higher
                                                                  : Direction::lower;
-  const double tol = std::max(rule.abs_tol, rule.rel_tol * std::abs(base));
+  // A share's own tolerance: the failure rate's rule is about shares; a metric's is in its
+  // unit (an overshoot's abs_tol of 1 % would hide any share), so its share has none.
+  const double tol = rule.metric == "failure_rate" ? std::max(rule.abs_tol, rule.rel_tol * std::abs(base)) : 0.0;
   return {.change = {.id = id, .metric = metric, .verdict = judging::verdict_of(d, diff), .rule = kind,
                      .base = base, .next = next, .ratio = base != 0 ? next / base : 0.0, .p_value = p},
           .alpha = shift_alpha(rule),
@@ -64,6 +66,9 @@ void add_failures(const Run& b, const Run& n, bool paired, const Rule& rule, Tes
       only_base += failed(sb, i) && !failed(sn, i);
     }
   }
+  // Equal counts (none failed anywhere, or every difference cancels) give p = 1: a test that
+  // cannot reject only weakens the correction of the others (Tarone 1990).
+  if (paired ? only_base + only_next == 0 : fb * sn.status.size() == fn * sb.status.size()) return;
   const double p = paired ? stats::mcnemar_exact_p(only_base, only_next)
                           : stats::fisher_exact_p(fb, sb.status.size(), fn, sn.status.size());
   out.tests.push_back(proportion_test(b.id, "failure_rate", rule,
@@ -91,6 +96,7 @@ void add_defined_share(const std::string& id, const std::string& metric, const S
       gained += std::isnan(xb.value[i]) && !std::isnan(xn.value[i]);
     }
   }
+  if (paired ? lost + gained == 0 : kb * okn == kn * okb) return;  // p = 1: cannot reject
   const double p = paired ? stats::mcnemar_exact_p(lost, gained) : stats::fisher_exact_p(kb, okb, kn, okn);
   out.tests.push_back(proportion_test(id, metric + " (share of ok samples with a value)", rule,
                                       paired ? AccuracyRule::mcnemar_exact : AccuracyRule::fisher_exact,
@@ -144,10 +150,19 @@ void add(const Run& b, const Run& n, bool paired, const std::string& metric, con
 }
 
 void settle(const Tests& t, stats::Correction correction, Comparison& c) {
+  // The family: every test that can regress. An informational metric's change is only listed
+  // (Verdict::changed), at its own p, and does not weaken the correction of the others.
   std::vector<double> p;
-  p.reserve(t.tests.size());
-  for (const Test& test : t.tests) p.push_back(test.change.p_value);
-  const std::vector<double> adjusted = stats::adjust_p_values(p, correction);
+  std::vector<std::size_t> family;
+  for (std::size_t i = 0; i < t.tests.size(); ++i) {
+    if (t.tests[i].change.verdict == Verdict::changed) continue;
+    family.push_back(i);
+    p.push_back(t.tests[i].change.p_value);
+  }
+  const std::vector<double> corrected = stats::adjust_p_values(p, correction);
+  std::vector<double> adjusted(t.tests.size());
+  for (std::size_t i = 0; i < t.tests.size(); ++i) adjusted[i] = t.tests[i].change.p_value;
+  for (std::size_t k = 0; k < family.size(); ++k) adjusted[family[k]] = corrected[k];
   c.correction = correction;
   c.too_few_values += t.too_few_values;
   for (std::size_t i = 0; i < t.tests.size(); ++i) {

@@ -69,9 +69,10 @@ constexpr std::array kTable{
     MetricInfo{"hold_noise_pp_m", "m", Direction::lower, kRel, kMetres, "hold p-p nm", 1e9, "%.4g",
                "hold: peak-to-peak of e over the hold's second half", Origin::accumulator, Missing::undefined},
     MetricInfo{"hold_growth", "1", Direction::lower, kRel, kOther, "hold growth", 1.0, "%.3g",
-               "hold: RMS of e about its mean over the hold's last quarter over that of its second quarter "
-               "(about 1 for a stable loop; well above 1 for one that grows from the noise past its stability "
-               "limit: hold long enough for it to show)", Origin::accumulator, Missing::undefined},
+               "hold: RMS of e about its mean over the hold's last quarter over that of its second quarter, "
+               "each at least 1e-9 of the reference's scale (about 1 for a stable loop; well above 1 for one "
+               "that grows past its stability limit: hold long enough for it to show)", Origin::accumulator,
+               Missing::undefined},
     MetricInfo{"bandwidth_hz", "Hz", Direction::higher, kRel, kOther, "bandwidth Hz", 1.0, "%.4g",
                "stepped sine: -3 dB frequency of the closed loop y/r", Origin::accumulator, Missing::undefined},
     MetricInfo{"peak_gain_db", "dB", Direction::lower, kRel, kOther, "peak gain dB", 1.0, "%.3g",

@@ -277,7 +277,10 @@ Metrics MetricsAccumulator::finish() const {
   if (c_.hold) {
     m["hold_noise_rms_m"] = hold_.rms();
     m["hold_noise_pp_m"] = hold_.n ? hold_.max - hold_.min : kNaN;
-    const double early = hold_q2_.rms(), late = hold_q4_.rms();
+    // Spreads below a billionth of the reference's scale are round-off, not motion: a stable
+    // loop without noise that settled to its last bits must not read as growing.
+    const double floor = 1e-9 * reference_scale();
+    const double early = std::max(hold_q2_.rms(), floor), late = std::max(hold_q4_.rms(), floor);
     m["hold_growth"] = early > 0 ? late / early : kNaN;
   }
   if (c_.frf) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "framework/params.hpp"
@@ -117,11 +118,11 @@ std::vector<double> SteppedSineGrid::frequencies() const {
     f.push_back(points == 1 ? f_min : f_min * std::pow(f_max / f_min, static_cast<double>(i) / (points - 1)));
   }
   for (int i = 0; i < band_points; ++i) {
-    const double x = band_points == 1 ? band_min : band_min + (band_max - band_min) * i / (band_points - 1);
-    const bool on_grid = std::any_of(f.begin(), f.begin() + points, [&](double g) { return std::abs(g - x) <= 1e-9 * g; });
-    if (!on_grid) f.push_back(x);
+    f.push_back(band_points == 1 ? band_min : band_min + (band_max - band_min) * i / (band_points - 1));
   }
   std::sort(f.begin(), f.end());
+  // One segment a frequency: a band point within 1e-9 of another frequency is that frequency.
+  f.erase(std::unique(f.begin(), f.end(), [](double a, double b) { return b - a <= 1e-9 * b; }), f.end());
   return f;
 }
 
@@ -136,7 +137,10 @@ SteppedSineReference::SteppedSineReference(double peak_to_peak, double offset, c
   require_in("stepped_sine.band_points", grid.band_points, Range::closed(0, 1000));
   if (grid.band_points > 0) {
     require_in("stepped_sine.band_f_min_hz", grid.band_min, Range::positive(), "Hz");
-    require_in("stepped_sine.band_f_max_hz", grid.band_max, Range::at_least(grid.band_min), "Hz");
+    require_in("stepped_sine.band_f_max_hz", grid.band_max,
+               grid.band_points > 1 ? Range::open(grid.band_min, std::numeric_limits<double>::infinity())
+                                     : Range::at_least(grid.band_min),
+               "Hz");
   }
   require_in("stepped_sine.settle_periods", settle_periods, Range::non_negative());
   require_in("stepped_sine.settle_min_s", settle_min_s, Range::non_negative(), "s");

@@ -86,14 +86,15 @@ class TriangleReference final : public Reference {
 /// The frequencies of a stepped sine: `points` log-spaced from f_min to f_max, and where
 /// `band_points` > 0 that many more evenly spaced from band_min to band_max. A lightly damped
 /// closed-loop resonance is a few hertz wide; a log grid of 14 points from 5 Hz to 2 kHz has
-/// its neighbours 50 % apart and reads −0.4 dB where the peak is 27 dB. The band puts points
+/// its neighbours 50 % apart, and on an integral loop at 0.8 of its critical gain reads −0.2 dB
+/// where the peak is 12 dB (tests/metrics/stability_measures_test.cpp). The band puts points
 /// where the loop's gain changes fast (around the plant's mode), so that the peak is measured.
 struct SteppedSineGrid {
   double f_min = 10, f_max = 1000;
   int points = 10;
   double band_min = 0, band_max = 0;
   int band_points = 0;
-  /// The frequencies, ascending, those of the band that fall within 1e-9 of a grid point left out.
+  /// The frequencies, ascending, each once (two within 1e-9 of each other are one).
   std::vector<double> frequencies() const;
 };
 

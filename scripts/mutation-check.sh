@@ -76,8 +76,8 @@ mutation win-rate-without-ties results/monte_carlo.cpp '^(Paired|MonteCarloRepor
   's/\Qstatic_cast<double>(m.a_wins) \/ n : kNaN\E/static_cast<double>(m.a_wins) \/ (n - static_cast<double>(m.ties)) : kNaN/'
 mutation mann-whitney-without-tie-correction compare/compare.cpp '^(MannWhitney|Compare)\.' \
   's/\Qties += t * t * t - t;\E/ties += 0.0 * t;/'
-mutation bootstrap-upper-bound-at-95 core/stats/statistics.cpp '^(Bootstrap|Paired|MonteCarloReport)\.' \
-  's/\Qquantile_sorted(means, 0.975)\E/quantile_sorted(means, 0.95)/'
+mutation bca-acceleration-sign-flipped core/stats/statistics.cpp '^(Bootstrap|BootstrapCoverage|Paired|MonteCarloReport)\.' \
+  's/\Qd3 += d * d * d;\E/d3 -= d * d * d;/'
 mutation saturation-ignores-the-slew-limit sim/closed_loop.hpp '^(Simulate|Actuator|LoopHealth)\.' \
   's/\Q || sp.saturated();\E/;/'
 mutation cost-count-is-the-ratio bench/cost/cost.cpp '^(MeasureCost|CallgrindDump|CostCli)\.' \

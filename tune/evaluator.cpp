@@ -136,7 +136,10 @@ Evaluation Evaluator::operator()(const nlohmann::json& params) const {
   for (const Constraint& c : block_.constraints) {
     const Held h = held(c, outcomes);
     if (h.violations.empty() && e.failed == 0) e.missing.push_back(c.metric);  // nothing holds the candidate
-    e.g.push_back(h.violations.empty() ? 0.0 : stats::quantile_sorted(h.violations, c.quantile));
+    // q = 1 is the worst case itself (interpolation would turn an infinite violation into NaN).
+    e.g.push_back(h.violations.empty() ? 0.0
+                  : c.quantile >= 1    ? h.violations.back()
+                                       : stats::quantile_sorted(h.violations, c.quantile));
     e.worst.push_back(h.worst);
   }
   e.g.push_back(kFailedCaseViolation * static_cast<double>(e.failed) / static_cast<double>(cases_.size()));

@@ -37,10 +37,14 @@ void add_plants(const Suite& s, const Registries& reg, const TuningBlock& b, Tra
   }
   Uncertainty training = *s.uncertainty;
   training.seed = b.plants_seed;
-  const ParamSpecs& specs = reg.plants.get(s.plants[c.plant].name).specs;
+  const std::string& plant = s.plants[c.plant].name;
+  const ParamSpecs& specs = reg.plants.get(plant).specs;
+  // Drawn about the resolved values, defaults and presets filled in, as the Monte Carlo runner
+  // draws: the entry's own params may leave the drawn one to its default.
+  const nlohmann::json nominal = validate_params(specs, c.plant_params, plant).to_json();
   for (std::size_t k = 0; k < b.drawn_plants; ++k) {
     TrainingCase drawn = c;
-    for (const auto& [name, value] : draw_plant(training, specs, c.plant_params, k)) drawn.plant_params[name] = value;
+    for (const auto& [name, value] : draw_plant(training, specs, nominal, k)) drawn.plant_params[name] = value;
     drawn.noise_seed = noise_seed(training, c.seed, k);
     drawn.id += "/plant " + std::to_string(k);
     out.push_back(std::move(drawn));

@@ -1,7 +1,5 @@
 #include "tune/tuning_block.hpp"
 
-#include "core/stream_key.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>

@@ -38,14 +38,14 @@ double median_without(std::span<const double> v, std::size_t i) {
 }
 
 // The BCa interval (Efron 1987; Efron & Tibshirani 1993, ch. 14.3) at 95 % from the sorted
-// bootstrap replicates of a statistic, its value on the data, and its jackknife values. The
-// bias correction z0 is the normal quantile of the share of replicates below the estimate
-// (ties count half; clamped within half a replicate of 0 and 1), the acceleration a the
-// jackknife's skewness: a = Σ d³ / (6 (Σ d²)^1.5), d = mean − θ(i). The bounds are the
+// bootstrap replicates of a statistic, its value on the data, and the jackknife's deviations
+// d_i = mean of θ(·) − θ(i). The bias correction z0 is the normal quantile of the share of
+// replicates below the estimate (ties count half; clamped within half a replicate of 0 and 1),
+// the acceleration a the jackknife's skewness: a = Σ d³ / (6 (Σ d²)^1.5). The bounds are the
 // replicates' quantiles at Φ(z0 + (z0 + z) / (1 − a (z0 + z))) for z = ±1.96. With z0 = a = 0
 // this is the percentile interval; otherwise it follows a skewed statistic's own asymmetry,
-// and its coverage error is O(1/n) against the percentile's O(1/√n).
-Interval bca(std::span<const double> replicates, double estimate, std::span<const double> jackknife) {
+// and each endpoint's coverage error is O(1/n) against the percentile's O(1/√n).
+Interval bca(std::span<const double> replicates, double estimate, std::span<const double> deviations) {
   const boost::math::normal unit;
   const double b = static_cast<double>(replicates.size());
   const auto below = std::lower_bound(replicates.begin(), replicates.end(), estimate) - replicates.begin();
@@ -53,32 +53,41 @@ Interval bca(std::span<const double> replicates, double estimate, std::span<cons
   const double share = std::clamp((static_cast<double>(below) + static_cast<double>(not_above)) / (2 * b),
                                   0.5 / b, 1 - 0.5 / b);
   const double z0 = boost::math::quantile(unit, share);
-  double mean = 0;
-  for (const double t : jackknife) mean += t;
-  mean /= static_cast<double>(jackknife.size());
   double d2 = 0, d3 = 0;
-  for (const double t : jackknife) {
-    const double d = mean - t;
+  for (const double d : deviations) {
     d2 += d * d;
     d3 += d * d * d;
   }
-  const double a = d2 > 0 ? d3 / (6 * std::pow(d2, 1.5)) : 0.0;
+  double a = d2 > 0 ? d3 / (6 * std::pow(d2, 1.5)) : 0.0;
+  if (!std::isfinite(a)) a = 0;  // d2 overflowed: values near 1e154 get the bias correction alone
   auto level = [&](double z) {
-    const double w = z0 + z, den = 1 - a * w;  // den ≤ 0 only for |a| beyond any data's jackknife
-    return den > 0 ? boost::math::cdf(unit, z0 + w / den) : (w > 0 ? 1.0 : 0.0);
+    const double w = z0 + z, den = 1 - a * w;  // |a| < 1/6 for any jackknife: den stays positive
+    const double p = den > 0 ? boost::math::cdf(unit, z0 + w / den) : (w > 0 ? 1.0 : 0.0);
+    return std::clamp(p, 0.0, 1.0);
   };
   const double z = boost::math::quantile(unit, 0.975);
   return {quantile_sorted(replicates, level(-z)), quantile_sorted(replicates, level(z))};
 }
 
-// The jackknife values of the mean: (Σx − x_i) / (n − 1).
-std::vector<double> jackknife_means(std::span<const double> v) {
+// The jackknife deviations of the mean, taken directly: mean − (Σx − x_i)/(n − 1) is
+// (x_i − x̄)/(n − 1), without the cancellation of two nearly equal means.
+std::vector<double> mean_deviations(std::span<const double> v) {
   double sum = 0;
   for (const double x : v) sum += x;
+  const double mean = sum / static_cast<double>(v.size());
   std::vector<double> out;
   out.reserve(v.size());
-  for (const double x : v) out.push_back((sum - x) / static_cast<double>(v.size() - 1));
+  for (const double x : v) out.push_back((x - mean) / static_cast<double>(v.size() - 1));
   return out;
+}
+
+// The jackknife deviations of any statistic from its leave-one-out values.
+std::vector<double> deviations_of(std::vector<double> values) {
+  double mean = 0;
+  for (const double t : values) mean += t;
+  mean /= static_cast<double>(values.size());
+  for (double& t : values) t = mean - t;
+  return values;
 }
 
 }  // namespace
@@ -131,8 +140,8 @@ Bootstrap::Ci Bootstrap::ci(std::span<const double> values) {
   for (std::size_t i = 0; i < n; ++i) jack_medians[i] = median_without(v, i);
   double sum = 0;
   for (const double x : values) sum += x;  // in the given order: the estimate is the report's mean
-  return {bca(means, sum / static_cast<double>(n), jackknife_means(v)),
-          bca(medians, quantile_sorted(v, 0.5), jack_medians)};
+  return {bca(means, sum / static_cast<double>(n), mean_deviations(v)),
+          bca(medians, quantile_sorted(v, 0.5), deviations_of(std::move(jack_medians)))};
 }
 
 Interval Bootstrap::mean_ci(std::span<const double> values) {
@@ -150,7 +159,7 @@ Interval Bootstrap::mean_ci(std::span<const double> values) {
   if (n < 2) return {means.front(), means.back()};
   double sum = 0;
   for (const double x : values) sum += x;
-  return bca(means, sum / static_cast<double>(n), jackknife_means(values));
+  return bca(means, sum / static_cast<double>(n), mean_deviations(values));
 }
 
 Summary summarize(std::span<const double> values, bool worst_is_max, Bootstrap& bootstrap) {

@@ -153,9 +153,11 @@ TEST(CompareMonteCarlo, TheOutputSaysWhichRuleJudged) {
   const Comparison c = judge(mc_report(d.base, 7), mc_report(d.next, 7));
   std::ostringstream text;
   write_text(text, c, false);
-  // Two tests were made (the values' paired t, the failures' McNemar) and the header says so.
-  EXPECT_THAT(text.str(), HasSubstr("1 paired on the same draws, 0 unpaired. 2 test(s) (1 McNemar exact, 1 paired t)"));
+  // One test was made (the values' paired t; no sample failed, so no failure test that could
+  // not reject) and the header says so.
+  EXPECT_THAT(text.str(), HasSubstr("1 paired on the same draws, 0 unpaired. 1 test(s) (1 paired t)"));
   EXPECT_THAT(text.str(), HasSubstr("judged together by Holm's step-down correction"));
+  EXPECT_THAT(text.str(), HasSubstr("0 metric(s) had fewer than 10 values a side"));
   EXPECT_THAT(text.str(), HasSubstr("regressed (paired t, p "));
   EXPECT_THAT(text.str(), HasSubstr("; 99.9 % CI of the shift ["));
   const nlohmann::json j = to_json(c);

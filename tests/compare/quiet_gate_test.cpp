@@ -114,7 +114,7 @@ TEST(QuietGate, NoiseOverManyMetricsStaysQuietUnderHolm) {
     const Comparison c = judge(ra, rb, policy(0.01, stats::Correction::holm));
     holm += static_cast<int>(c.changes.size());
     EXPECT_EQ(c.tests_by_rule.at("unpaired"), static_cast<std::size_t>(kMetrics));
-    EXPECT_EQ(c.tests_by_rule.at("fisher_exact"), 1u);  // the failure rate
+    EXPECT_EQ(c.tests_by_rule.count("fisher_exact"), 0u);  // no failures on either side: no test that cannot reject
   }
   EXPECT_GE(raw, 5);  // about 20 · 60 · 0.01 = 12: the correction is what keeps the gate quiet
   EXPECT_EQ(holm, 0);
@@ -137,6 +137,28 @@ TEST(QuietGate, AFivePercentDegradationAmongSixtyMetricsIsCaught) {
   }
   EXPECT_GE(caught, 9);
   EXPECT_EQ(others, 0);
+}
+
+// Five samples a run: no metric can be judged by its values, so the gate cannot judge the run
+// and says so rather than pass it on its failure rate alone.
+TEST(QuietGate, ARunOfFewerThanTenSamplesIsAProblemNotAPass) {
+  const Comparison c = judge(mc_report({{"rmse_m", normal(5, 1e-8, 1e-9, 1)}}, 7),
+                             mc_report({{"rmse_m", normal(5, 2e-8, 1e-9, 2)}}, 8));
+  ASSERT_EQ(c.problems.size(), 2u);  // each side's
+  EXPECT_NE(c.problems[0].find("has 5 samples, fewer than 10: no metric's values can be judged"), std::string::npos);
+  EXPECT_TRUE(c.regressed());
+}
+
+// A metric's own tolerance is in its unit: an overshoot's abs_tol of 1 % must not hide that 30
+// of 200 steps stopped having one.
+TEST(QuietGate, AShareIsJudgedWithoutTheMetricsTolerance) {
+  const auto base = normal(kN, 5.0, 0.5, 1);
+  Policy p = Policy::parse(
+      nlohmann::json{{"rules", {{{"metric", "overshoot_pct"}, {"direction", "lower"}, {"abs_tol", 1.0}}}}}, "p.json");
+  const Comparison c = judge(mc_report({{"overshoot_pct", base}}, 7),
+                             mc_report({{"overshoot_pct", defined_below(base, 170)}}, 8), p);
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes[0].metric, "overshoot_pct (share of ok samples with a value)");
 }
 
 TEST(QuietGate, AMonteCarloRunAgainstASingleRunIsAProblemNotAVerdict) {

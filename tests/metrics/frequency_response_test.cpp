@@ -1,5 +1,6 @@
 // The closed-loop frequency response from a stepped sine, against the closed form of a linear
 // plant under a linear controller: linear2 (li2014's nominal coefficients) under the PID.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -93,6 +94,24 @@ TEST(FrequencyResponse, SegmentsAreWholePeriodsAfterTheirSettle) {
     EXPECT_NEAR(s.at(g.t_end - 1e-12).r, 5e-6, 1e-14);
   }
   EXPECT_DOUBLE_EQ(s.duration(), shape.segments[2].t_end);
+}
+
+// A band around a mode adds evenly spaced frequencies to the log grid, each frequency once;
+// a band of two or more points needs two distinct ends.
+TEST(FrequencyResponse, ABandAddsItsFrequenciesOnceEach) {
+  const SteppedSineGrid grid{10.0, 1000.0, 3, 90.0, 110.0, 5};  // 90, 95, 100, 105, 110: 100 is on the grid
+  const std::vector<double> f = grid.frequencies();
+  ASSERT_EQ(f.size(), 7u);
+  EXPECT_DOUBLE_EQ(f[0], 10.0);
+  EXPECT_DOUBLE_EQ(f[1], 90.0);
+  EXPECT_DOUBLE_EQ(f[3], 100.0);
+  EXPECT_DOUBLE_EQ(f[6], 1000.0);
+  EXPECT_TRUE(std::is_sorted(f.begin(), f.end()));
+  const SteppedSineReference s(1e-6, 0.0, grid, 2.0, 0.0, 1);
+  EXPECT_EQ(s.frf_shape()->segments.size(), 7u);
+  EXPECT_THROW(SteppedSineReference(1e-6, 0.0, SteppedSineGrid{10.0, 1000.0, 3, 90.0, 90.0, 4}, 2.0, 0.0, 1),
+               std::exception);
+  EXPECT_EQ(SteppedSineGrid({10.0, 1000.0, 3, 90.0, 90.0, 1}).frequencies().size(), 4u);
 }
 
 }  // namespace

@@ -82,6 +82,10 @@ TEST(StabilityMeasures, AHoldsGrowthFindsTheCriticalIntegralGain) {
   }
   EXPECT_NEAR(0.5 * (lo + hi) / kc, 1.0, 0.01);
   EXPECT_LT(run(0.97 * kc, "hold", hold).at("hold_growth"), 1.0);
+  // A loop far inside its limit settles to its last bits within the hold: round-off over
+  // round-off is no growth (both spreads are held to 1e-9 of the reference's scale).
+  EXPECT_DOUBLE_EQ(run(0.1 * kc, "hold", {{"level_m", 1e-6}, {"duration_s", 20.0}, {"approach_s", 0.005}}).at("hold_growth"),
+                   1.0);
   EXPECT_GT(run(1.026 * kc, "hold", hold).at("hold_growth"), 1.0);  // the tuned gain: 2.6 % above
 }
 

@@ -74,5 +74,24 @@ TEST(BootstrapCoverage, SkewedValuesAt200And20) {
   EXPECT_GE(small.median, 0.88);
 }
 
+// The mean of right-skewed values has a long right tail: the BCa interval stretches toward it.
+// On the exponential quantiles of n = 50 the upper half-width is 1.31–1.46 times the lower
+// over five resample seeds of SciPy's formulas re-implemented in NumPy (1.49 with these
+// resamples); with no acceleration 1.10–1.29, with its sign flipped 0.93–1.12 (1.07 here:
+// scripts/mutation-check.sh's bca-acceleration-sign-flipped). A symmetric interval gives 1.
+TEST(BootstrapCoverage, TheIntervalOfASkewedMeanStretchesTowardItsTail) {
+  constexpr std::size_t n = 50;
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = -std::log(1 - (static_cast<double>(i) + 0.5) / n);
+  Bootstrap bootstrap;
+  const Interval ci = bootstrap.mean_ci(v);
+  double mean = 0;
+  for (const double x : v) mean += x / n;
+  const double ratio = (ci.hi - mean) / (mean - ci.lo);
+  std::printf("upper over lower half-width of the mean's interval: %.3f\n", ratio);
+  EXPECT_GT(ratio, 1.25);
+  EXPECT_LT(ratio, 1.8);
+}
+
 }  // namespace
 }  // namespace ctrlbench::stats

@@ -74,6 +74,26 @@ TEST(TrainingPlants, AreDrawsCommonToEveryControllerAndNotTheJudgingRunsOwn) {
   }
 }
 
+// A drawn parameter the entry leaves to its default (a1 here) is drawn about that default, as
+// the Monte Carlo run draws it.
+TEST(TrainingPlants, AParameterLeftToItsDefaultIsDrawnAboutIt) {
+  const Registries reg = builtin_registries();
+  nlohmann::json j = suite_json();
+  j["plants"][0]["params"].erase("a1");
+  j["uncertainty"]["plant"] = {{"a1", {{"uniform_rel", {0.9, 1.1}}}}};
+  const Suite s = parse_suite(j, "t.json", reg);
+  const auto cases = training_cases(s, reg, parse_tuning(s, reg), 0);
+  ASSERT_EQ(cases.size(), 8u);
+  const double nominal = validate_params(reg.plants.get("linear2").specs, nlohmann::json::object(), "linear2")
+                             .to_json()
+                             .at("a1")
+                             .get<double>();
+  for (const TrainingCase& c : cases) {
+    EXPECT_GE(c.plant_params.at("a1").get<double>(), 0.9 * nominal);
+    EXPECT_LE(c.plant_params.at("a1").get<double>(), 1.1 * nominal);
+  }
+}
+
 TEST(TrainingPlants, NoneDrawnIsTheNominalPlantAndMistakesNameTheirField) {
   const Registries reg = builtin_registries();
   nlohmann::json j = suite_json();
@@ -139,6 +159,15 @@ TEST(TrainingPlants, AConstraintHoldsOnItsDeclaredShareOfThePlants) {
   EXPECT_GT(g[0], g[1]);
   EXPECT_GT(g[1], g[2]);
   EXPECT_GT(direct.back() - direct.front(), 1.0);  // the plants differ by more than a percent point
+  // A lower bound holds on the (1 − q)-quantile: at q = 0.9 the p10, (bound − p10)/1.
+  nlohmann::json j = suite_json();
+  j["tuning"]["constraints"]["overshoot_pct"] = {{"min", 0}, {"quantile", 0.9}};
+  const Suite s = parse_suite(j, "t.json", reg);
+  const TuningBlock b = parse_tuning(s, reg);
+  EXPECT_EQ(b.constraints[0].name(), "overshoot_pct >= 0 (p10)");
+  const Evaluation e = Evaluator(s, reg, b, 0, 2)(nlohmann::json::object());
+  EXPECT_DOUBLE_EQ(e.g[0], -stats::quantile_sorted(direct, 0.1));
+  EXPECT_DOUBLE_EQ(e.worst[0], direct.front());
 }
 
 }  // namespace
