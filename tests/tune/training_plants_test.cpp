@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/builtins.hpp"
+#include "tuning_error.hpp"
 #include "core/stats/statistics.hpp"
 #include "metrics/metrics.hpp"
 #include "sim/simulate.hpp"
@@ -36,15 +37,7 @@ nlohmann::json suite_json() {
   })");
 }
 
-std::string error_of(const nlohmann::json& j) {
-  const Registries reg = builtin_registries();
-  try {
-    parse_tuning(parse_suite(j, "t.json", reg), reg);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const nlohmann::json& j) { return testing::tuning_error_of(j); }
 
 TEST(TrainingPlants, AreDrawsCommonToEveryControllerAndNotTheJudgingRunsOwn) {
   const Registries reg = builtin_registries();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/builtins.hpp"
+#include "tuning_error.hpp"
 #include "tune/tuning_block.hpp"
 
 namespace ctrlbench::tune {
@@ -26,15 +27,7 @@ nlohmann::json suite_json() {
   })");
 }
 
-std::string error_of(const nlohmann::json& j) {
-  const Registries reg = builtin_registries();
-  try {
-    parse_tuning(parse_suite(j, "t.json", reg), reg);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const nlohmann::json& j) { return testing::tuning_error_of(j); }
 
 TEST(TuningBlock, ReadsEveryField) {
   const Registries reg = builtin_registries();
