@@ -69,7 +69,7 @@ MetricsAccumulator::MetricsAccumulator(const MetricsConfig& config) : c_(config)
   if (c_.hold) {
     const double end = static_cast<double>(c_.rows) * c_.dt_s;
     const double length = std::max(0.0, end - c_.hold->t_start);
-    hold_from_ = hold_q3_from_ = c_.hold->t_start + 0.5 * length;
+    hold_from_ = c_.hold->t_start + 0.5 * length;
     hold_q2_from_ = c_.hold->t_start + 0.25 * length;
     hold_q4_from_ = c_.hold->t_start + 0.75 * length;
   }
@@ -197,8 +197,7 @@ void MetricsAccumulator::add(double t, double r, double y, double u, bool satura
   if (c_.scan) add_scan(t, e);
   if (c_.frf) add_frf(t, r, y);
   if (c_.hold && t >= hold_q2_from_) {
-    if (t >= hold_from_) hold_.add(e);
-    if (t < hold_q3_from_) hold_q2_.add(e);
+    (t >= hold_from_ ? hold_ : hold_q2_).add(e);  // the second half, or the second quarter
     if (t >= hold_q4_from_) hold_q4_.add(e);
   }
   if (c_.staircase) {

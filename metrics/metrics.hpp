@@ -96,7 +96,7 @@ class MetricsAccumulator {
   // still carry a slow approach's tail, which is not noise); and its growth, the spread over
   // the last quarter against that over the second: a loop past its stability limit grows
   // from the sensor noise, a stable one holds its spread.
-  double hold_from_ = 0, hold_q2_from_ = 0, hold_q3_from_ = 0, hold_q4_from_ = 0;  // s
+  double hold_q2_from_ = 0, hold_from_ = 0, hold_q4_from_ = 0;  // s: the second quarter, half, last quarter
   Spread hold_, hold_q2_, hold_q4_;
   // Control effort about the operating point: u shifted by the window's first u.
   double u0_ = 0, sum_du_ = 0, sum_du2_ = 0;
