@@ -37,70 +37,71 @@ Side side_of(const SampleSet& s, const std::vector<double>& values, Direction d)
 
 double share(std::size_t k, std::size_t n) { return n ? static_cast<double>(k) / static_cast<double>(n) : kNaN; }
 
-// A proportion test's entry: `base`, `next` the two shares, `higher_is_better` its direction.
-Test proportion_test(const std::string& id, const std::string& metric, const Rule& rule, AccuracyRule kind,
-                     double base, double next, double p, bool higher_is_better) {
-  const double diff = next - base;
+// Two shares, k of n a side, and on the same draws how many samples left the counted set
+// (counted in the base, not in the new report) or entered it.
+struct Shares {
+  std::size_t kb = 0, nb = 0, kn = 0, nn = 0, left = 0, entered = 0;
+};
+
+// The exact test of two shares: McNemar's on the samples that left or entered the counted set
+// on the same draws, Fisher's otherwise. Equal counts (none left or entered, equal shares)
+// give p = 1: a test that cannot reject only weakens the correction of the others (Tarone
+// 1990), and is not made. `higher_is_better`: the share's direction.
+void add_share_test(const std::string& id, const std::string& metric, const Shares& s, bool paired,
+                    bool higher_is_better, const Rule& rule, Tests& out) {
+  if (paired ? s.left + s.entered == 0 : s.kb * s.nn == s.kn * s.nb) return;
+  const double p = paired ? stats::mcnemar_exact_p(s.left, s.entered) : stats::fisher_exact_p(s.kb, s.nb, s.kn, s.nn);
+  const double base = share(s.kb, s.nb), next = share(s.kn, s.nn), diff = next - base;
   const Direction d = rule.direction == Direction::informational ? Direction::informational
                       : higher_is_better                         ? Direction::higher
                                                                  : Direction::lower;
   // A share's own tolerance: the failure rate's rule is about shares; a metric's is in its
   // unit (an overshoot's abs_tol of 1 % would hide any share), so its share has none.
   const double tol = rule.metric == "failure_rate" ? std::max(rule.abs_tol, rule.rel_tol * std::abs(base)) : 0.0;
-  return {.change = {.id = id, .metric = metric, .verdict = judging::verdict_of(d, diff), .rule = kind,
-                     .base = base, .next = next, .ratio = base != 0 ? next / base : 0.0, .p_value = p},
-          .alpha = shift_alpha(rule),
-          .beyond_tolerance = std::abs(diff) > tol};
+  out.tests.push_back({.change = {.id = id, .metric = metric, .verdict = judging::verdict_of(d, diff),
+                                  .rule = paired ? AccuracyRule::mcnemar_exact : AccuracyRule::fisher_exact,
+                                  .base = base, .next = next, .ratio = base != 0 ? next / base : 0.0, .p_value = p},
+                       .alpha = shift_alpha(rule),
+                       .beyond_tolerance = std::abs(diff) > tol});
 }
 
-// failure_rate: how many samples failed, exactly.
+// failure_rate: the share of samples that failed.
 void add_failures(const Run& b, const Run& n, bool paired, const Rule& rule, Tests& out) {
   const SampleSet &sb = *b.samples, &sn = *n.samples;
   auto failed = [](const SampleSet& s, std::size_t i) { return s.status[i] != "ok"; };
-  std::size_t fb = 0, fn = 0, only_next = 0, only_base = 0;
-  for (std::size_t i = 0; i < sb.status.size(); ++i) fb += failed(sb, i);
-  for (std::size_t i = 0; i < sn.status.size(); ++i) fn += failed(sn, i);
+  Shares s{.nb = sb.status.size(), .nn = sn.status.size()};
+  for (std::size_t i = 0; i < s.nb; ++i) s.kb += failed(sb, i);
+  for (std::size_t i = 0; i < s.nn; ++i) s.kn += failed(sn, i);
   if (paired) {
-    for (std::size_t i = 0; i < sb.status.size(); ++i) {
-      only_next += failed(sn, i) && !failed(sb, i);
-      only_base += failed(sb, i) && !failed(sn, i);
+    for (std::size_t i = 0; i < s.nb; ++i) {
+      s.left += failed(sb, i) && !failed(sn, i);
+      s.entered += failed(sn, i) && !failed(sb, i);
     }
   }
-  // Equal counts (none failed anywhere, or every difference cancels) give p = 1: a test that
-  // cannot reject only weakens the correction of the others (Tarone 1990).
-  if (paired ? only_base + only_next == 0 : fb * sn.status.size() == fn * sb.status.size()) return;
-  const double p = paired ? stats::mcnemar_exact_p(only_base, only_next)
-                          : stats::fisher_exact_p(fb, sb.status.size(), fn, sn.status.size());
-  out.tests.push_back(proportion_test(b.id, "failure_rate", rule,
-                                      paired ? AccuracyRule::mcnemar_exact : AccuracyRule::fisher_exact,
-                                      share(fb, sb.status.size()), share(fn, sn.status.size()), p, false));
+  add_share_test(b.id, "failure_rate", s, paired, false, rule, out);
 }
 
 // The share of ok samples with a value, where some ok sample lacks one.
 void add_defined_share(const std::string& id, const std::string& metric, const Side& xb, const Side& xn,
                        bool paired, const Rule& rule, Tests& out) {
-  std::size_t kb = 0, okb = 0, kn = 0, okn = 0, lost = 0, gained = 0;
+  Shares s;
   for (std::size_t i = 0; i < xb.ok.size(); ++i) {
-    okb += xb.ok[i];
-    kb += !std::isnan(xb.value[i]);
+    s.nb += xb.ok[i];
+    s.kb += !std::isnan(xb.value[i]);
   }
   for (std::size_t i = 0; i < xn.ok.size(); ++i) {
-    okn += xn.ok[i];
-    kn += !std::isnan(xn.value[i]);
+    s.nn += xn.ok[i];
+    s.kn += !std::isnan(xn.value[i]);
   }
-  if (okb == 0 || okn == 0 || (kb == okb && kn == okn)) return;  // all failed: failure_rate judges
+  if (s.nb == 0 || s.nn == 0 || (s.kb == s.nb && s.kn == s.nn)) return;  // all failed: failure_rate judges
   if (paired) {
     for (std::size_t i = 0; i < xb.ok.size(); ++i) {
       if (!xb.ok[i] || !xn.ok[i]) continue;
-      lost += !std::isnan(xb.value[i]) && std::isnan(xn.value[i]);
-      gained += std::isnan(xb.value[i]) && !std::isnan(xn.value[i]);
+      s.left += !std::isnan(xb.value[i]) && std::isnan(xn.value[i]);
+      s.entered += std::isnan(xb.value[i]) && !std::isnan(xn.value[i]);
     }
   }
-  if (paired ? lost + gained == 0 : kb * okn == kn * okb) return;  // p = 1: cannot reject
-  const double p = paired ? stats::mcnemar_exact_p(lost, gained) : stats::fisher_exact_p(kb, okb, kn, okn);
-  out.tests.push_back(proportion_test(id, metric + " (share of ok samples with a value)", rule,
-                                      paired ? AccuracyRule::mcnemar_exact : AccuracyRule::fisher_exact,
-                                      share(kb, okb), share(kn, okn), p, true));
+  add_share_test(id, metric + " (share of ok samples with a value)", s, paired, true, rule, out);
 }
 
 // The values' mean shift, from kMinIntervalN values (pairs) a side.
@@ -123,7 +124,7 @@ void add_value_shift(const std::string& id, const std::string& metric, const Sid
   }
   const double alpha = shift_alpha(rule);
   const stats::Shift s = paired ? stats::paired_shift(vb, vn, alpha) : stats::welch_shift(vb, vn, alpha);
-  if (std::isnan(s.p_value)) return;  // no spread to judge by: n ≥ 10 makes this unreachable
+  if (std::isnan(s.p_value)) return;  // a spread that overflows (values near 1e154) has no p
   const double tol = std::max(rule.abs_tol, rule.rel_tol * std::abs(s.base_mean));
   out.tests.push_back({.change = {.id = id, .metric = metric, .verdict = judging::verdict_of(rule.direction, s.diff),
                                   .rule = paired ? AccuracyRule::paired : AccuracyRule::unpaired,
