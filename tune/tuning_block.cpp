@@ -32,14 +32,27 @@ struct Reader {
     if (!v.is_number() || !std::isfinite(v.get<double>())) fail(path, "expected a finite number, got " + kind(v));
     return v.get<double>();
   }
+  // An integer in [lo, hi]; `what` says what it counts.
+  long long integer(const nlohmann::json& v, const std::string& path, long long lo, long long hi,
+                    const std::string& what) const {
+    if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi) {
+      fail(path, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (" + what +
+                     "), got " + kind(v));
+    }
+    return v.get<long long>();
+  }
+  std::uint64_t seed(const nlohmann::json& v, const std::string& path) const {
+    if (!(v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0))) {
+      fail(path, "expected a non-negative integer, got " + kind(v));
+    }
+    return v.get<std::uint64_t>();
+  }
   std::vector<std::uint64_t> seeds(const nlohmann::json& v, const std::string& path) const {
     if (!v.is_array() || v.empty()) fail(path, "expected a non-empty list of non-negative integers");
     std::vector<std::uint64_t> out;
     for (std::size_t i = 0; i < v.size(); ++i) {
       const std::string at = path + "[" + std::to_string(i) + "]";
-      const bool ok = v[i].is_number_unsigned() || (v[i].is_number_integer() && v[i].get<long long>() >= 0);
-      if (!ok) fail(at, "expected a non-negative integer, got " + kind(v[i]));
-      const auto seed = v[i].get<std::uint64_t>();
+      const auto seed = this->seed(v[i], at);
       if (std::find(out.begin(), out.end(), seed) != out.end()) fail(at, std::to_string(seed) + " appears twice");
       out.push_back(seed);
     }
@@ -106,20 +119,11 @@ std::vector<Stage> parse_algorithm(const std::string& text, const Reader& in) {
 // The budget (per start) and the number of starts.
 void parse_counts(const nlohmann::json& j, TuningBlock& b, const Reader& in) {
   if (j.contains("budget")) {
-    const auto& v = j.at("budget");
-    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 1000000) {
-      in.fail("tuning.budget", "expected an integer in [1, 1000000] (training-set evaluations per start), got " +
-                                   Reader::kind(v));
-    }
-    b.budget = v.get<long long>();
+    b.budget = in.integer(j.at("budget"), "tuning.budget", 1, 1000000, "training-set evaluations per start");
   }
   if (j.contains("starts")) {
-    const auto& v = j.at("starts");
-    if (!v.is_number_integer() || v.get<long long>() < 1 || v.get<long long>() > 64) {
-      in.fail("tuning.starts", "expected an integer in [1, 64] (independent optimizer runs per controller), got " +
-                                   Reader::kind(v));
-    }
-    b.starts = v.get<std::size_t>();
+    b.starts = static_cast<std::size_t>(
+        in.integer(j.at("starts"), "tuning.starts", 1, 64, "independent optimizer runs per controller"));
   }
   if (b.budget == 1 && b.starts > 1) {
     // Every start would evaluate the same single candidate: the entry's own values.
@@ -233,12 +237,8 @@ Axis parse_axis(const std::string& name, const nlohmann::json& j, const ParamSpe
 void parse_drawn_plants(const Suite& suite, const nlohmann::json& t, TuningBlock& b, const Reader& in) {
   b.drawn_plants = suite.uncertainty ? 8 : 0;
   if (t.contains("drawn_plants")) {
-    const auto& v = t.at("drawn_plants");
-    if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 256) {
-      in.fail("tuning.train.drawn_plants", "expected an integer in [0, 256] (0: the nominal plants), got " +
-                                               Reader::kind(v));
-    }
-    b.drawn_plants = v.get<std::size_t>();
+    b.drawn_plants = static_cast<std::size_t>(
+        in.integer(t.at("drawn_plants"), "tuning.train.drawn_plants", 0, 256, "0: the nominal plants"));
     if (b.drawn_plants > 0 && !suite.uncertainty) {
       in.fail("tuning.train.drawn_plants", "= " + std::to_string(b.drawn_plants) +
                                                ", but the suite has no uncertainty block to draw plants from");
@@ -249,13 +249,7 @@ void parse_drawn_plants(const Suite& suite, const nlohmann::json& t, TuningBlock
     return;
   }
   b.plants_seed = stream_seed(StreamKind::training_plants, suite.uncertainty->seed, 0);
-  if (t.contains("plants_seed")) {
-    const auto& v = t.at("plants_seed");
-    if (!(v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0))) {
-      in.fail("tuning.train.plants_seed", "expected a non-negative integer, got " + Reader::kind(v));
-    }
-    b.plants_seed = v.get<std::uint64_t>();
-  }
+  if (t.contains("plants_seed")) b.plants_seed = in.seed(t.at("plants_seed"), "tuning.train.plants_seed");
   if (b.plants_seed == suite.uncertainty->seed) {
     in.fail("tuning.train.plants_seed", "= " + std::to_string(b.plants_seed) +
                                             " is the suite's uncertainty.seed: the held-out Monte Carlo run would "
@@ -322,13 +316,7 @@ TuningBlock parse_tuning(const Suite& suite, const Registries& reg, const nlohma
     b.algorithm = j.at("algorithm").get<std::string>();
   }
   b.stages = parse_algorithm(b.algorithm, in);
-  if (j.contains("seed")) {
-    const auto& v = j.at("seed");
-    if (!(v.is_number_unsigned() || (v.is_number_integer() && v.get<long long>() >= 0))) {
-      in.fail("tuning.seed", "expected a non-negative integer, got " + Reader::kind(v));
-    }
-    b.seed = v.get<std::uint64_t>();
-  }
+  if (j.contains("seed")) b.seed = in.seed(j.at("seed"), "tuning.seed");
   b.train_seeds = suite.sim.seeds;
   for (std::size_t i = 0; i < suite.references.size(); ++i) b.train_references.push_back(i);
   for (std::size_t i = 0; i < suite.plants.size(); ++i) b.train_plants.push_back(i);
