@@ -2,15 +2,15 @@
 // The systems the lti oracle tests compare with SciPy and Octave, and the runs of the fixed
 // oracle scripts of tests/lti/oracle/ (data through files: a JSON spec in, JSON results out).
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_file.hpp"
+#include "python_with.hpp"
 #include "run_command.hpp"
 #include "scratch_dir.hpp"
 
@@ -65,14 +65,8 @@ inline std::vector<double> oracle_grid(const OracleSystem& s) {
   return hz;
 }
 
-/// A python3 that imports scipy.signal: Debian's first (python3-scipy is for it), then the one
-/// on PATH.
-inline std::optional<std::string> python_with_scipy() {
-  for (const char* python : {"/usr/bin/python3", "python3"}) {
-    if (run_command(std::string(python) + " -c 'import scipy.signal'").code == 0) return std::string(python);
-  }
-  return std::nullopt;
-}
+/// A python3 that imports scipy.signal (python_with.hpp).
+inline std::optional<std::string> python_with_scipy() { return python_with("scipy.signal"); }
 
 inline bool have_octave_control() {
   return run_command("octave --no-gui -q --eval 'pkg load control; exit(0)'").code == 0;
@@ -80,13 +74,6 @@ inline bool have_octave_control() {
 
 inline std::string oracle_script(const char* name) {
   return std::string(CTRLBENCH_SOURCE_DIR) + "/tests/lti/oracle/" + name;
-}
-
-inline nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return nlohmann::json::parse(s.str());
 }
 
 /// Runs the fixed command `before_in` SPEC `between` RESULT, the spec and result in files.
@@ -97,7 +84,7 @@ inline nlohmann::json run_oracle(const std::string& before_in, const std::string
   // Grouped, so that run_command's 2>&1 catches the oracle's stderr, not its result file.
   const CommandResult r = run_command("{ " + before_in + in + between + out + "; }");
   if (r.code != 0) throw std::runtime_error("oracle failed (" + std::to_string(r.code) + "): " + r.output);
-  return read_json_file(out);
+  return ctrlbench::read_json_file(out, kConfigJsonLimits);
 }
 
 inline nlohmann::json run_scipy(const std::string& python, const nlohmann::json& spec) {

@@ -5,6 +5,7 @@
 // scripts/setup.sh --test-tools).
 #include <cstdint>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -13,21 +14,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../common/python_with.hpp"
 #include "../common/run_command.hpp"
 #include "../common/scratch_dir.hpp"
 #include "compare/compare.hpp"
 
 namespace ctrlbench::report {
 namespace {
-
-// A python3 that imports scipy.stats: the one on PATH, else Debian's (a version manager's
-// python3 first on PATH need not see Debian's packages). Empty when neither does.
-std::string python_with_scipy() {
-  for (const char* python : {"python3", "/usr/bin/python3"}) {
-    if (testing::run_command(std::string(python) + " -c 'import scipy.stats'").code == 0) return python;
-  }
-  return "";
-}
 
 struct Samples {
   std::vector<double> a, b;
@@ -63,8 +56,8 @@ std::vector<double> scipy_p(const std::string& python, const std::vector<Samples
 }
 
 TEST(MannWhitney, WithTiesMatchesScipysAsymptoticContinuityCorrectedTest) {
-  const std::string python = python_with_scipy();
-  if (python.empty()) GTEST_SKIP() << "SciPy is not installed for python3 (python3-scipy: scripts/setup.sh --test-tools)";
+  const std::optional<std::string> python = testing::python_with("scipy.stats");
+  if (!python) GTEST_SKIP() << "SciPy is not installed for python3 (python3-scipy: scripts/setup.sh --test-tools)";
   const std::vector<Samples> cases{
       {{1, 2, 2, 3, 3, 3}, {2, 3, 3, 4, 4, 5, 5}},
       {{5, 5, 5, 5, 6}, {5, 5, 5, 5, 5, 5}},  // one value off an all-tied sample
@@ -75,7 +68,7 @@ TEST(MannWhitney, WithTiesMatchesScipysAsymptoticContinuityCorrectedTest) {
       grid_samples(30, 12, 3, 0, 0.5, 5),
   };
   const testing::ScratchDir scratch("mann_whitney");
-  const std::vector<double> want = scipy_p(python, cases, scratch.path().string());
+  const std::vector<double> want = scipy_p(*python, cases, scratch.path().string());
   ASSERT_EQ(want.size(), cases.size());
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const double p = mann_whitney_p(cases[k].a, cases[k].b);
