@@ -96,22 +96,35 @@ TEST(QuietGate, AStepThatStopsSettlingIsCaughtByTheShareWithAValue) {
   EXPECT_NEAR(paired.changes[0].p_value, 2 * std::ldexp(1.0, -30), 1e-22);
 }
 
+constexpr int kMetrics = 60;
+
+// Two independent Monte Carlo runs (uncertainty seeds 7 and 8) of kMetrics metrics m0, m1, ...,
+// each normal of mean 1 and sd `sd` over kN samples; m0 of the second run has mean `m0_next`.
+// Metric m of pair `pair` is drawn from seeds first + 1000·pair + 2m and one more.
+struct RunPair {
+  Report a, b;
+};
+
+RunPair run_pair(int pair, std::uint64_t first, double sd, double m0_next) {
+  std::map<std::string, std::vector<double>> a, b;
+  for (int m = 0; m < kMetrics; ++m) {
+    const std::uint64_t seed = first + 1000 * pair + 2 * m;
+    a[metric(m)] = normal(kN, 1.0, sd, seed);
+    b[metric(m)] = normal(kN, m == 0 ? m0_next : 1.0, sd, seed + 1);
+  }
+  return {mc_report(a, 7), mc_report(b, 8)};
+}
+
 // Sixty metrics of one distribution, two independent runs of 200 samples, 20 times: at
 // alpha = 0.01 per test about a dozen alarms would fire on noise; corrected together by Holm,
 // the chance of any in a compare is at most 0.01 and none fires.
 TEST(QuietGate, NoiseOverManyMetricsStaysQuietUnderHolm) {
-  constexpr int kPairs = 20, kMetrics = 60;
+  constexpr int kPairs = 20;
   int raw = 0, holm = 0;
   for (int pair = 0; pair < kPairs; ++pair) {
-    std::map<std::string, std::vector<double>> a, b;
-    for (int m = 0; m < kMetrics; ++m) {
-      const std::uint64_t seed = 1000 * pair + 2 * m;
-      a[metric(m)] = normal(kN, 1.0, 0.1, seed);
-      b[metric(m)] = normal(kN, 1.0, 0.1, seed + 1);
-    }
-    const Report ra = mc_report(a, 7), rb = mc_report(b, 8);
-    raw += static_cast<int>(judge(ra, rb, policy(0.01, stats::Correction::none)).changes.size());
-    const Comparison c = judge(ra, rb, policy(0.01, stats::Correction::holm));
+    const RunPair r = run_pair(pair, 0, 0.1, 1.0);
+    raw += static_cast<int>(judge(r.a, r.b, policy(0.01, stats::Correction::none)).changes.size());
+    const Comparison c = judge(r.a, r.b, policy(0.01, stats::Correction::holm));
     holm += static_cast<int>(c.changes.size());
     EXPECT_EQ(c.tests_by_rule.at("unpaired"), static_cast<std::size_t>(kMetrics));
     EXPECT_EQ(c.tests_by_rule.count("fisher_exact"), 0u);  // no failures on either side: no test that cannot reject
@@ -123,16 +136,11 @@ TEST(QuietGate, NoiseOverManyMetricsStaysQuietUnderHolm) {
 // The same sixty metrics with one of them 5 % worse (a CV of 8 % between plants, other
 // plants on each side): Holm still finds it in at least 9 of 10 pairs, and nothing else.
 TEST(QuietGate, AFivePercentDegradationAmongSixtyMetricsIsCaught) {
-  constexpr int kPairs = 10, kMetrics = 60;
+  constexpr int kPairs = 10;
   int caught = 0, others = 0;
   for (int pair = 0; pair < kPairs; ++pair) {
-    std::map<std::string, std::vector<double>> a, b;
-    for (int m = 0; m < kMetrics; ++m) {
-      const std::uint64_t seed = 5000 + 1000 * pair + 2 * m;
-      a[metric(m)] = normal(kN, 1.0, 0.08, seed);
-      b[metric(m)] = normal(kN, m == 0 ? 1.05 : 1.0, 0.08, seed + 1);
-    }
-    const Comparison c = judge(mc_report(a, 7), mc_report(b, 8), policy(0.01, stats::Correction::holm));
+    const RunPair r = run_pair(pair, 5000, 0.08, 1.05);
+    const Comparison c = judge(r.a, r.b, policy(0.01, stats::Correction::holm));
     for (const Change& ch : c.changes) (ch.metric == "m0" && ch.verdict == Verdict::regressed ? caught : others)++;
   }
   EXPECT_GE(caught, 9);
